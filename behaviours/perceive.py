@@ -1,0 +1,40 @@
+"""Perceive: render this robot's camera, detect objects, fuse them into the shared world model."""
+
+from __future__ import annotations
+
+import numpy as np
+import py_trees
+
+from .base import ROBOT_PORT, DisasmBehaviour
+
+
+class Perceive(DisasmBehaviour):
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        sv = self.sv
+        robot = self.robot
+        image = sv.cameras[robot].capture()
+        detections = sv.perception.detect(image)
+        tools = [sv.world.link_pose(r, "tool_link")[0] for r in sv.world.robots]
+
+        def missed(track) -> bool:
+            # the camera looks where the track is and sees a surface well below its top: it is gone
+            T_cw = np.linalg.inv(image.T_world_cam)
+            pc = T_cw[:3, :3] @ track.grasp_point + T_cw[:3, 3]
+            if pc[2] <= 0.05:
+                return False
+            u = int(image.K[0, 0] * pc[0] / pc[2] + image.K[0, 2])
+            v = int(image.K[1, 1] * pc[1] / pc[2] + image.K[1, 2])
+            h, w = image.depth_m.shape
+            if not (0 <= u < w and 0 <= v < h):
+                return False
+            if image.seg_body[v, u] in sv.perception.robot_bodies:
+                return False
+            return bool(image.depth_m[v, u] > pc[2] + 0.01)
+
+        touched = sv.model.update(detections, sv.world.time, tools, missed)
+        sv.last_frames[robot] = (image, detections)
+        self.feedback_message = f"{len(detections)} detections, {len(touched)} tracks updated"
+        return py_trees.common.Status.SUCCESS

@@ -1,0 +1,57 @@
+"""Small nodes the disassembly trees need around the six main behaviours: waiting in sim time, giving up
+reservations after a failure, and asking whether any work is left."""
+
+from __future__ import annotations
+
+import py_trees
+from py_trees.ports import PortInformation
+
+from .base import ROBOT_PORT, DisasmBehaviour
+
+
+class WaitSim(DisasmBehaviour):
+    """RUNNING for ``seconds`` of sim time (py_trees' timers use the wall clock)."""
+
+    INPUT_PORTS = {"seconds": PortInformation(data_type=float, required=True, description="sim-time seconds")}
+    OUTPUT_PORTS = {}
+
+    def initialise(self) -> None:
+        self._until = self.sv.world.time + self.get_input("seconds")
+
+    def update(self) -> py_trees.common.Status:
+        return py_trees.common.Status.SUCCESS if self.sv.world.time >= self._until else py_trees.common.Status.RUNNING
+
+
+class ReleaseReservations(DisasmBehaviour):
+    """Give back this robot's claims on objects it does not hold, and its zones."""
+
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        sv = self.sv
+        sv.reservations.release_claims(self.robot, self.now)
+        if sv.grippers[self.robot].held is None:
+            sv.reservations.release_zones(self.robot, self.now)
+        rec = sv.current.get(self.robot)
+        if rec is not None and rec.t_drop is None and sv.grippers[self.robot].held is None:
+            sv.records.remove(rec)  # an aborted attempt is not a removal
+            sv.current.pop(self.robot)
+        return py_trees.common.Status.SUCCESS
+
+
+class WorkRemains(DisasmBehaviour):
+    """SUCCESS while objects are known and not removed, or while another robot still moves (it may uncover
+    more); FAILURE when the pack looks empty and every arm is at rest."""
+
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        sv = self.sv
+        if sv.model.unfinished():
+            return py_trees.common.Status.SUCCESS
+        now = sv.world.time
+        if any(r.controller.busy_until > now for n, r in sv.world.robots.items() if n != self.robot):
+            return py_trees.common.Status.SUCCESS
+        return py_trees.common.Status.FAILURE

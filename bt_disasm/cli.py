@@ -1,0 +1,105 @@
+"""``bt-disasm``: run a disassembly tree on a cell and a pack, print the paper-style tables, write the
+JSON report and the Rerun recording."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from rich.console import Console
+
+
+def _run(args: argparse.Namespace) -> int:
+    from rich.progress import BarColumn, Progress, TextColumn
+
+    from .config import ConfigError
+    from .executor import Episode, RunOptions
+    from .report import print_report
+    from .treefile import TreeFileError
+
+    console = Console(stderr=False)
+    err = Console(stderr=True)
+    opts = RunOptions(
+        tree=args.tree,
+        cell=args.cell,
+        pack=args.pack,
+        planner=args.planner,
+        seed=args.seed,
+        perception=args.perception,
+        velocity_scaling=args.velocity_scaling,
+        acceleration_scaling=args.acceleration_scaling,
+        time_limit_s=args.time_limit,
+        rrd=None if args.no_rrd else Path(args.rrd),
+        gui=args.gui,
+    )
+    try:
+        if opts.planner is not None:
+            from .planning.ompl_planner import available_planners
+
+            if opts.planner not in available_planners():
+                import difflib
+
+                near = difflib.get_close_matches(opts.planner, available_planners(), 1)
+                hint = f" (did you mean {near[0]}?)" if near else ""
+                err.print(f"error: unknown planner '{opts.planner}'{hint}; available: {', '.join(available_planners())}")
+                return 2
+        if opts.rrd is not None:
+            opts.rrd.parent.mkdir(parents=True, exist_ok=True)
+        with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[info]}"), console=err, transient=True, disable=args.quiet) as progress:
+            task = progress.add_task("disassembling", total=None, info="")
+
+            def on_tick(info) -> None:
+                if info.tick % 15 == 0:
+                    progress.update(task, total=info.total, completed=info.removed, info=f"{info.removed}/{info.total} removed · sim {info.sim_time:6.1f} s")
+
+            episode = Episode(opts, on_tick)
+            try:
+                report = episode.run()
+            finally:
+                episode.close()
+    except (TreeFileError, ConfigError, FileNotFoundError) as e:
+        err.print(f"[red]{e}[/red]")
+        return 2
+    if not args.quiet:
+        print_report(report, console)
+    out = Path(args.report)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(report, indent=2))
+    console.print(f"report: {out}")
+    if opts.rrd is not None:
+        console.print(f"recording: {opts.rrd}   (open it with: rerun {opts.rrd})")
+    ok = report["removed"] == report["total"] and report["collisions"] == 0
+    return 0 if ok else 1
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="bt-disasm", description=__doc__)
+    sub = ap.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a disassembly episode")
+    run.add_argument("tree", nargs="?", default="disassembly", help="tree file path or shipped name (default: disassembly)")
+    run.add_argument("--cell", default="ur10_x2", help="cell file or shipped name (default: ur10_x2)")
+    run.add_argument("--pack", default="nissan_env200", help="pack file or shipped name (default: nissan_env200)")
+    run.add_argument("--planner", default=None, help="OMPL planner by name (RRT, RRTConnect, RRTstar, PRM, BITstar, ...)")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--perception", choices=["oracle"], default=None)
+    run.add_argument("--velocity-scaling", type=float, default=None)
+    run.add_argument("--acceleration-scaling", type=float, default=None)
+    run.add_argument("--time-limit", type=float, default=1200.0, help="sim-time limit in seconds")
+    run.add_argument("--report", default="runs/latest.json")
+    run.add_argument("--rrd", default="runs/latest.rrd")
+    run.add_argument("--no-rrd", action="store_true", help="do not record")
+    run.add_argument("--gui", action="store_true", help="PyBullet GUI (needs a display)")
+    run.add_argument("--quiet", action="store_true")
+    run.set_defaults(func=_run)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,333 @@
+"""Cell and pack descriptions (YAML) as plain dataclasses, with errors that name the file and the field.
+
+Why separate from the simulator: the planner, the perception code and the report all read the same figures
+(robot bases, bins, camera intrinsics, object classes); none of them needs PyBullet to know them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .resources import resolve_named
+
+# The paper's class priority (section 3.2.2): cover, screws, cables, plates, modules, leaf cells.
+DEFAULT_CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
+UR10_REACH_M = 1.3
+
+
+class ConfigError(ValueError):
+    """A cell or pack file is wrong; the message names the file and the field."""
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    width: int = 320
+    height: int = 240
+    fov_v_deg: float = 43.0  # Kinect v1: 57 x 43 deg; square pixels give 55 deg horizontally at 4:3
+    near: float = 0.05
+    far: float = 4.0
+
+    @property
+    def fy(self) -> float:
+        return self.height / 2 / math.tan(math.radians(self.fov_v_deg) / 2)
+
+    @property
+    def fx(self) -> float:
+        return self.fy  # square pixels, as PyBullet's projection renders them
+
+
+@dataclass(frozen=True)
+class BinConfig:
+    name: str
+    object_class: str
+    center: tuple[float, float]
+    size: tuple[float, float, float]  # inner x, y and wall height
+    robot: str
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    name: str
+    base_xyz: tuple[float, float, float]
+    base_yaw: float  # radians
+    home_q: tuple[float, ...]
+    color: tuple[int, int, int] = (50, 110, 200)
+
+
+@dataclass(frozen=True)
+class CellConfig:
+    name: str
+    path: Path
+    robots: tuple[RobotConfig, ...]
+    bins: tuple[BinConfig, ...]
+    camera: CameraConfig
+    table_size: tuple[float, float, float] = (2.8, 2.4, 0.05)
+    physics_hz: float = 120.0
+    tick_hz: float = 30.0
+    velocity_scaling: float = 1.0
+    acceleration_scaling: float = 1.0
+    acceleration_rad_s2: float = 2.5  # per joint, before scaling (URScript movej default is 1.4)
+    safety_distance_m: float = 0.03
+    perception: str = "oracle"
+    planner: str = "RRTConnect"
+    approach_height_m: float = 0.10
+    lift_height_m: float = 0.12
+    drop_height_m: float = 0.30
+
+    def robot(self, name: str) -> RobotConfig:
+        for r in self.robots:
+            if r.name == name:
+                return r
+        raise KeyError(f"no robot '{name}' in cell {self.name} (robots: {', '.join(x.name for x in self.robots)})")
+
+    def bin_for(self, robot: str, object_class: str) -> BinConfig:
+        mine = [b for b in self.bins if b.object_class == object_class and b.robot == robot]
+        if mine:
+            return mine[0]
+        shared = [b for b in self.bins if b.object_class == object_class]
+        if not shared:
+            raise KeyError(f"cell {self.name} has no bin for class '{object_class}'")
+        return shared[0]
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    name: str
+    object_class: str
+    shape: str  # box | cylinder
+    size: tuple[float, ...]  # box: full extents; cylinder: (radius, height)
+    xyz: tuple[float, float, float]  # centre, pack frame
+    yaw: float = 0.0
+    mass: float = 0.2
+    color: tuple[float, float, float, float] = (0.6, 0.6, 0.6, 1.0)
+    holds: tuple[str, ...] = ()  # objects this one fastens (screws hold cables)
+    covers: tuple[str, ...] = ()  # objects hidden below this one ("*" = all others)
+
+    @property
+    def half_height(self) -> float:
+        return (self.size[2] if self.shape == "box" else self.size[1]) / 2
+
+    @property
+    def footprint(self) -> tuple[float, float]:
+        return (self.size[0], self.size[1]) if self.shape == "box" else (2 * self.size[0], 2 * self.size[0])
+
+
+@dataclass(frozen=True)
+class TrayConfig:
+    outer: tuple[float, float, float]
+    wall: float = 0.01
+    floor: float = 0.01
+
+
+@dataclass(frozen=True)
+class ZoneConfig:
+    name: str
+    center: tuple[float, float, float]
+    size: tuple[float, float, float]
+
+    def contains(self, p) -> bool:
+        return all(abs(p[i] - self.center[i]) <= self.size[i] / 2 for i in range(3))
+
+
+@dataclass(frozen=True)
+class PackConfig:
+    name: str
+    path: Path
+    origin: tuple[float, float, float]
+    classes: tuple[str, ...]
+    tray: TrayConfig
+    objects: tuple[ObjectSpec, ...]
+    zones: tuple[ZoneConfig, ...] = field(default_factory=tuple)
+
+    def world_xyz(self, obj: ObjectSpec) -> tuple[float, float, float]:
+        return tuple(o + x for o, x in zip(self.origin, obj.xyz))  # type: ignore[return-value]
+
+    def zone(self, name: str) -> ZoneConfig:
+        for z in self.zones:
+            if z.name == name:
+                return z
+        raise KeyError(f"pack {self.name} has no zone '{name}' (zones: {', '.join(z.name for z in self.zones)})")
+
+
+# ---------------------------------------------------------------------------------------------- loading
+
+
+class _Reader:
+    """Typed access to one YAML mapping with errors that say file, line and field."""
+
+    def __init__(self, path: Path, data: Any, where: str = ""):
+        self.path, self.data, self.where = path, data, where
+        if not isinstance(data, dict):
+            self.fail(f"expected a mapping, got {type(data).__name__}")
+
+    def fail(self, msg: str) -> None:
+        raise ConfigError(f"{self.path}: {self.where + ': ' if self.where else ''}{msg}")
+
+    def get(self, key: str, default: Any = ..., kind: type | tuple | None = None) -> Any:
+        if key not in self.data:
+            if default is ...:
+                self.fail(f"missing required field '{key}'")
+            return default
+        v = self.data[key]
+        if kind is not None and not isinstance(v, kind):
+            self.fail(f"field '{key}' should be {getattr(kind, '__name__', kind)}, got {v!r}")
+        return v
+
+    def vec(self, key: str, n: int, default: Any = ...) -> tuple[float, ...]:
+        v = self.get(key, default)
+        if v is default and default is not ...:
+            return tuple(default)
+        if not isinstance(v, (list, tuple)) or len(v) != n or not all(isinstance(x, (int, float)) for x in v):
+            self.fail(f"field '{key}' should be a list of {n} numbers, got {v!r}")
+        return tuple(float(x) for x in v)
+
+    def sub(self, key: str, data: Any) -> _Reader:
+        return _Reader(self.path, data, f"{self.where}.{key}" if self.where else key)
+
+
+def _load_yaml(path: Path) -> Any:
+    try:
+        return yaml.safe_load(path.read_text())
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        loc = f":{mark.line + 1}:{mark.column + 1}" if mark else ""
+        raise ConfigError(f"{path}{loc}: invalid YAML: {getattr(e, 'problem', e)}") from None
+
+
+def load_cell(value: str | Path) -> CellConfig:
+    """Load a cell by path or shipped name (``ur10_x2``)."""
+    path = resolve_named(value, "cells")
+    r = _Reader(path, _load_yaml(path))
+    robots = []
+    for i, rd in enumerate(r.get("robots", kind=list)):
+        rr = r.sub(f"robots[{i}]", rd)
+        home = rr.vec("home_q", 6)
+        robots.append(
+            RobotConfig(
+                name=rr.get("name", kind=str),
+                base_xyz=rr.vec("base_xyz", 3),
+                base_yaw=math.radians(float(rr.get("base_yaw_deg", 0.0, (int, float)))),
+                home_q=home,
+                color=tuple(rr.get("color", [50, 110, 200], list)),  # type: ignore[arg-type]
+            )
+        )
+    if not robots:
+        r.fail("a cell needs at least one robot")
+    names = [x.name for x in robots]
+    bins = []
+    for i, bd in enumerate(r.get("bins", kind=list)):
+        br = r.sub(f"bins[{i}]", bd)
+        robot = br.get("robot", names[0], str)
+        if robot not in names:
+            br.fail(f"robot '{robot}' is not in the cell (robots: {', '.join(names)})")
+        bins.append(
+            BinConfig(
+                name=br.get("name", kind=str),
+                object_class=br.get("class", kind=str),
+                center=br.vec("center", 2),  # type: ignore[arg-type]
+                size=br.vec("size", 3),  # type: ignore[arg-type]
+                robot=robot,
+            )
+        )
+    cam = r.sub("camera", r.get("camera", {}, dict))
+    camera = CameraConfig(
+        width=int(cam.get("width", 320, int)),
+        height=int(cam.get("height", 240, int)),
+        fov_v_deg=float(cam.get("fov_v_deg", 43.0, (int, float))),
+        near=float(cam.get("near", 0.05, (int, float))),
+        far=float(cam.get("far", 4.0, (int, float))),
+    )
+    num = (int, float)
+    return CellConfig(
+        name=r.get("name", path.stem, str),
+        path=path,
+        robots=tuple(robots),
+        bins=tuple(bins),
+        camera=camera,
+        table_size=r.vec("table_size", 3, (2.8, 2.4, 0.05)),  # type: ignore[arg-type]
+        physics_hz=float(r.get("physics_hz", 120.0, num)),
+        tick_hz=float(r.get("tick_hz", 30.0, num)),
+        velocity_scaling=float(r.get("velocity_scaling", 1.0, num)),
+        acceleration_scaling=float(r.get("acceleration_scaling", 1.0, num)),
+        acceleration_rad_s2=float(r.get("acceleration_rad_s2", 2.5, num)),
+        safety_distance_m=float(r.get("safety_distance_m", 0.03, num)),
+        perception=r.get("perception", "oracle", str),
+        planner=r.get("planner", "RRTConnect", str),
+        approach_height_m=float(r.get("approach_height_m", 0.10, num)),
+        lift_height_m=float(r.get("lift_height_m", 0.12, num)),
+        drop_height_m=float(r.get("drop_height_m", 0.30, num)),
+    )
+
+
+def load_pack(value: str | Path) -> PackConfig:
+    """Load a pack by path or shipped name (``nissan_env200``)."""
+    path = resolve_named(value, "packs")
+    r = _Reader(path, _load_yaml(path))
+    classes = tuple(r.get("classes", list(DEFAULT_CLASSES), list))
+    objects: list[ObjectSpec] = []
+    seen: set[str] = set()
+    for i, od in enumerate(r.get("objects", kind=list)):
+        orr = r.sub(f"objects[{i}]", od)
+        name = orr.get("name", kind=str)
+        if name in seen:
+            orr.fail(f"duplicate object name '{name}'")
+        seen.add(name)
+        cls = orr.get("class", kind=str)
+        if cls not in classes:
+            orr.fail(f"class '{cls}' is not one of the pack's classes {list(classes)}")
+        shape = orr.get("shape", "box", str)
+        if shape not in ("box", "cylinder"):
+            orr.fail(f"shape '{shape}' should be box or cylinder")
+        size = orr.vec("size", 3 if shape == "box" else 2)
+        color = orr.get("color", [0.6, 0.6, 0.6, 1.0], list)
+        objects.append(
+            ObjectSpec(
+                name=name,
+                object_class=cls,
+                shape=shape,
+                size=size,
+                xyz=orr.vec("xyz", 3),  # type: ignore[arg-type]
+                yaw=math.radians(float(orr.get("yaw_deg", 0.0, (int, float)))),
+                mass=float(orr.get("mass", 0.2, (int, float))),
+                color=tuple(float(c) for c in color),  # type: ignore[arg-type]
+                holds=tuple(orr.get("holds", [], list)),
+                covers=tuple(orr.get("covers", [], list)),
+            )
+        )
+    for o in objects:
+        for ref in (*o.holds, *(c for c in o.covers if c != "*")):
+            if ref not in seen:
+                r.fail(f"object '{o.name}' refers to unknown object '{ref}'")
+    tr = r.sub("tray", r.get("tray", kind=dict))
+    zones = []
+    for zname, zd in (r.get("zones", {}, dict) or {}).items():
+        zr = r.sub(f"zones.{zname}", zd)
+        zones.append(ZoneConfig(str(zname), zr.vec("center", 3), zr.vec("size", 3)))  # type: ignore[arg-type]
+    return PackConfig(
+        name=r.get("name", path.stem, str),
+        path=path,
+        origin=r.vec("origin", 3, (0.0, 0.0, 0.0)),  # type: ignore[arg-type]
+        classes=classes,
+        tray=TrayConfig(outer=tr.vec("outer", 3), wall=float(tr.get("wall", 0.01)), floor=float(tr.get("floor", 0.01))),  # type: ignore[arg-type]
+        objects=tuple(objects),
+        zones=tuple(zones),
+    )
+
+
+def reach_report(cell: CellConfig, pack: PackConfig, fraction: float = 0.85) -> dict[str, list[str]]:
+    """Which robots can reach each object (top centre within ``fraction`` of the UR10 reach of the shoulder)."""
+    out: dict[str, list[str]] = {}
+    for o in pack.objects:
+        x, y, z = pack.world_xyz(o)
+        top = z + o.half_height
+        out[o.name] = [
+            rb.name
+            for rb in cell.robots
+            if math.dist((x, y, top), (rb.base_xyz[0], rb.base_xyz[1], rb.base_xyz[2] + 0.1273)) <= fraction * UR10_REACH_M
+        ]
+    return out

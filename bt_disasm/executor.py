@@ -1,0 +1,266 @@
+"""The episode executor: build the world from a cell and a pack, load a tree, tick it in sim time.
+
+Each tick: ``tree.tick()`` -> ``world.step(dt)`` (the safety monitor runs at every physics step) ->
+recording. Stops on tree SUCCESS/FAILURE or at the sim-time limit. Planning happens inside ticks in wall
+time and is not charged to sim time.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import py_trees
+
+from . import behaviours as _behaviours  # noqa: F401  (registers the node types)
+from .config import CellConfig, PackConfig, load_cell, load_pack
+from .monitor import SafetyMonitor
+from .perception.oracle import OraclePerception
+from .planning.motion import MotionOptions, MotionService
+from .planning.ompl_planner import PlannerOptions
+from .planning.scene import PlanningScene
+from .reservations import Reservations
+from .resources import resolve_named
+from .services import Services
+from .treefile import load_tree
+from .worldmodel import TrackState, WorldModel
+
+
+@dataclass
+class RunOptions:
+    tree: str = "disassembly"
+    cell: str = "ur10_x2"
+    pack: str = "nissan_env200"
+    planner: str | None = None
+    seed: int = 0
+    perception: str | None = None
+    velocity_scaling: float | None = None
+    acceleration_scaling: float | None = None
+    time_limit_s: float = 1200.0
+    rrd: Path | None = None
+    gui: bool = False
+    camera_every: int = 1
+
+
+@dataclass
+class TickInfo:
+    tick: int
+    sim_time: float
+    removed: int
+    total: int
+
+
+class Episode:
+    """One disassembly run. ``run()`` returns the report dict."""
+
+    def __init__(self, opts: RunOptions, on_tick: Callable[[TickInfo], None] | None = None):
+        self.opts = opts
+        self.on_tick = on_tick
+        self.cell: CellConfig = load_cell(opts.cell)
+        self.pack: PackConfig = load_pack(opts.pack)
+        self.tree_file = resolve_named(opts.tree, "trees")
+        if opts.perception:
+            self.cell = _replace(self.cell, perception=opts.perception)
+        if self.cell.perception != "oracle":
+            raise ValueError(f"perception '{self.cell.perception}' is not available yet (available: oracle)")
+        py_trees.blackboard.Blackboard.clear()
+        # build the tree first: a bad tree file must fail before any simulation starts
+        self.robot_names = [r.name for r in self.cell.robots]
+        root = load_tree(self.tree_file, self.robot_names, _behaviours.registry())
+        self.tree = py_trees.trees.BehaviourTree(root)
+
+        from .sim.camera import RGBDCamera
+        from .sim.gripper import VacuumGripper
+        from .sim.world import World
+
+        self.world = World(self.cell, self.pack, gui=opts.gui)
+        w = self.world
+        ox, oy, oz = self.pack.origin
+        sx, sy, sz = self.pack.tray.outer
+        model = WorldModel((ox - sx / 2, oy - sy / 2, oz), (ox + sx / 2, oy + sy / 2, oz + sz + 0.03))
+        scene = PlanningScene(
+            w.fixtures,
+            [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in self.cell.robots],
+            floor_z=oz + self.pack.tray.floor,
+        )
+        planner = opts.planner or self.cell.planner
+        mopts = MotionOptions(
+            planner=PlannerOptions(planner=planner),
+            velocity_scaling=opts.velocity_scaling or self.cell.velocity_scaling,
+            acceleration_scaling=opts.acceleration_scaling or self.cell.acceleration_scaling,
+            acceleration_rad_s2=self.cell.acceleration_rad_s2,
+            safety_distance_m=self.cell.safety_distance_m,
+        )
+        motion = MotionService(w, scene, model, mopts, seed=opts.seed)
+        perception = OraclePerception(
+            {o.body: o.spec.object_class for o in w.objects.values()}, {r.body for r in w.robots.values()}
+        )
+        self.services = Services(
+            world=w,
+            cell=self.cell,
+            pack=self.pack,
+            model=model,
+            motion=motion,
+            reservations=Reservations(model, {z.name: z for z in self.pack.zones}),
+            cameras={n: RGBDCamera(w, n, self.cell.camera) for n in self.robot_names},
+            grippers={n: VacuumGripper(w, n) for n in self.robot_names},
+            perception=perception,
+        )
+        bb = py_trees.blackboard.Client(name="executor")
+        bb.register_key("/objects", access=py_trees.common.Access.WRITE)
+        bb.set("/objects", model)  # the shared object list, as the paper's planner shares its ModelState list
+        self.monitor = SafetyMonitor(w, self.cell.safety_distance_m)
+        w.on_physics_step = self.monitor
+        self.planner = planner
+        self.tree.setup(services=self.services)
+        self.recorder = None
+        if opts.rrd is not None:
+            from .recording.episode import EpisodeRecorder
+
+            self.recorder = EpisodeRecorder(opts.rrd, self, recording_id=f"{self.tree_file.stem}-seed{opts.seed}-{uuid.uuid4().hex[:8]}")
+
+    def run(self) -> dict:
+        w = self.world
+        dt = 1.0 / self.cell.tick_hz
+        t_wall = time.perf_counter()
+        tick = 0
+        status = py_trees.common.Status.INVALID
+        prev_tool = {n: w.link_pose(n, "tool_link")[0] for n in self.robot_names}
+        self.executed: dict[str, list[np.ndarray]] = {n: [prev_tool[n]] for n in self.robot_names}
+        self.path_total = {n: 0.0 for n in self.robot_names}
+        total = len(self.pack.objects)
+        while True:
+            self.tree.tick()
+            status = self.tree.root.status
+            if self.recorder is not None:
+                self.recorder.after_tick(tick)
+            if status in (py_trees.common.Status.SUCCESS, py_trees.common.Status.FAILURE):
+                break
+            if w.time >= self.opts.time_limit_s:
+                break
+            w.step(dt)
+            tick += 1
+            for n in self.robot_names:
+                pos = w.link_pose(n, "tool_link")[0]
+                d = float(np.linalg.norm(pos - prev_tool[n]))
+                prev_tool[n] = pos
+                if d > 1e-6:
+                    self.path_total[n] += d
+                    self.executed[n].append(pos)
+                    rec = self.services.current.get(n)
+                    if rec is not None:
+                        rec.path_length_m += d
+                holding = self.services.grippers[n].held is not None
+                if self.services.reservations.holders:
+                    self.services.reservations.release_on_exit(n, holding, self._link_points(n), w.time)
+            if self.on_tick is not None:
+                self.on_tick(TickInfo(tick, w.time, sum(o.removed for o in w.objects.values()), total))
+        self.wall_time_s = time.perf_counter() - t_wall
+        self.final_status = status
+        report = self.report()
+        if self.recorder is not None:
+            self.recorder.close(report)
+        return report
+
+    def _link_points(self, robot: str) -> np.ndarray:
+        return self.world.link_poses(robot)[0]
+
+    # ------------------------------------------------------------------ report
+    def object_in_bin(self, name: str) -> str | None:
+        """The bin that holds object ``name`` now (ground truth), or None."""
+        pos, _ = self.world.object_pose(name)
+        for b in self.cell.bins:
+            if abs(pos[0] - b.center[0]) <= b.size[0] / 2 and abs(pos[1] - b.center[1]) <= b.size[1] / 2 and pos[2] <= b.size[2] + 0.02:
+                return b.name
+        return None
+
+    def report(self) -> dict:
+        sv = self.services
+        w = self.world
+        bins = {b.name: b for b in self.cell.bins}
+        by_name = {r.name: r for r in sv.records if r.name}
+        objects = []
+        for spec in self.pack.objects:
+            rec = by_name.get(spec.name)
+            in_bin = self.object_in_bin(spec.name)
+            objects.append(
+                {
+                    "name": spec.name,
+                    "class": spec.object_class,
+                    "robot": rec.robot if rec else None,
+                    "t_start": _r(rec.t_start) if rec else None,
+                    "t_grasp": _r(rec.t_grasp) if rec and rec.t_grasp is not None else None,
+                    "t_drop": _r(rec.t_drop) if rec and rec.t_drop is not None else None,
+                    "t_end": _r(rec.t_end if rec.t_end is not None else rec.t_drop) if rec and rec.t_drop is not None else None,
+                    "removal_time_s": _r((rec.t_end if rec.t_end is not None else rec.t_drop) - rec.t_start) if rec and rec.t_drop is not None else None,
+                    "path_length_m": _r(rec.path_length_m) if rec else None,
+                    "bin": in_bin,
+                    "in_correct_bin": bool(in_bin and bins[in_bin].object_class == spec.object_class),
+                }
+            )
+        order = {o["name"]: i for i, o in enumerate(objects)}
+        removal_order = sorted((o for o in objects if o["t_drop"] is not None), key=lambda o: (o["t_drop"], order[o["name"]]))
+        robots = {}
+        for n in self.robot_names:
+            mine = [o for o in objects if o["robot"] == n and o["removal_time_s"] is not None]
+            robots[n] = {
+                "objects": len(mine),
+                "removal_time_s": _r(sum(o["removal_time_s"] for o in mine)),
+                "path_length_m": _r(sum(o["path_length_m"] for o in mine)),
+                "tool_path_total_m": _r(self.path_total[n]),
+            }
+        removed = sum(1 for o in w.objects.values() if o.removed)
+        return {
+            "tree": str(self.tree_file.name),
+            "cell": self.cell.name,
+            "pack": self.pack.name,
+            "planner": self.planner,
+            "seed": self.opts.seed,
+            "perception": self.cell.perception,
+            "velocity_scaling": self.services.motion.opts.velocity_scaling,
+            "status": self.final_status.value if hasattr(self.final_status, "value") else str(self.final_status),
+            "robots": robots,
+            "objects": objects,
+            "removal_order": [o["name"] for o in removal_order],
+            "removed": removed,
+            "in_correct_bin": sum(o["in_correct_bin"] for o in objects),
+            "total": len(objects),
+            "makespan_s": _r(max((o["t_drop"] for o in objects if o["t_drop"] is not None), default=0.0)),
+            "sim_time_s": _r(w.time),
+            "collisions": len(self.monitor.collisions),
+            "collision_events": [vars(c) for c in self.monitor.collisions[:50]],
+            "min_separation_m": _r(self.monitor.min_separation_m, 4),
+            "safety_distance_m": self.cell.safety_distance_m,
+            "below_safety_steps": self.monitor.below_safety_steps,
+            "tracks": {s.value: sum(1 for t in sv.model.tracks.values() if t.state == s) for s in TrackState},
+            "planning": sv.motion.stats.summary(),
+            "wall_time_s": _r(self.wall_time_s, 2),
+            "events": [(_r(t), lvl, txt) for t, lvl, txt in sv.events[:200]],
+        }
+
+    def close(self) -> None:
+        self.services.motion.scene.close()
+        self.world.close()
+
+
+def _r(x: float, nd: int = 3) -> float:
+    return float(round(float(x), nd))
+
+
+def _replace(cfg, **kw):
+    import dataclasses
+
+    return dataclasses.replace(cfg, **kw)
+
+
+def run_episode(opts: RunOptions, on_tick=None) -> dict:
+    ep = Episode(opts, on_tick)
+    try:
+        return ep.run()
+    finally:
+        ep.close()

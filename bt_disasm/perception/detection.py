@@ -1,0 +1,100 @@
+"""From an instance mask to a 3D detection: the paper's path (mask -> centroid, Eq. 1 -> depth -> intrinsics,
+Eq. 2-3 -> camera-to-world), made robust to the side faces a tilted camera sees.
+
+Why the top-surface step: a mask of a box seen at an angle includes side faces, which drag the 2-D centroid
+away from the point a vacuum cup should touch. Deprojecting every mask pixel and keeping the highest surface
+gives the top face; the grasp point is the centre of its minimum-area rectangle.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+TOP_BAND_M = 0.004  # points within this of the top surface belong to it
+MIN_TOP_PIXELS = 12
+MIN_TOP_EXTENT_M = 0.008
+# PyBullet's TinyRenderer puts pixel (u, v) at this offset from the pinhole model with the principal point at
+# (W/2, H/2); measured on rendered boxes (tests/perception/test_oracle.py keeps it honest).
+PIXEL_OFFSET_UV = (0.0, 1.0)  # a vertical side face has ~0 extent across; a screw head is 18 mm
+
+
+@dataclass
+class Detection:
+    """One object seen by one camera, in world coordinates."""
+
+    object_class: str
+    score: float
+    camera: str
+    centroid_uv: tuple[float, float]  # Eq. 1: mask centroid, pixels
+    box_xyxy: tuple[int, int, int, int]
+    grasp_point: np.ndarray  # (3,) top-face centre, world
+    footprint: tuple[float, float, float, float, float]  # cx, cy, sx, sy, yaw (world xy, top face)
+    top_z: float
+    pixels: int
+    partial: bool  # touches the image border or a robot: geometry may be incomplete
+    instance_hint: int | None = None  # oracle only: the simulator's body id (never used for association)
+    mask: np.ndarray | None = field(default=None, repr=False)
+
+
+def deproject(us: np.ndarray, vs: np.ndarray, depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray) -> np.ndarray:
+    """Pixels (u, v) at metric z-depth to world points (Eq. 2 inverted): X = (u - cx) Z / fx, Y = (v - cy) Z / fy."""
+    fx, fy, cx, cy = K[0, 0], K[1, 1], K[0, 2], K[1, 2]
+    z = depth
+    x = (us + PIXEL_OFFSET_UV[0] - cx) * z / fx
+    y = (vs + PIXEL_OFFSET_UV[1] - cy) * z / fy
+    pc = np.stack([x, y, z], axis=-1)
+    return pc @ T_world_cam[:3, :3].T + T_world_cam[:3, 3]
+
+
+def detection_from_mask(
+    mask: np.ndarray,
+    depth: np.ndarray,
+    K: np.ndarray,
+    T_world_cam: np.ndarray,
+    object_class: str,
+    score: float,
+    camera: str,
+    blocked: np.ndarray | None = None,
+    instance_hint: int | None = None,
+) -> Detection | None:
+    """A Detection from a boolean mask, or None if no usable top face is visible.
+
+    ``blocked`` marks pixels of things that may occlude (robots): a mask touching them, or the image border,
+    is flagged ``partial``.
+    """
+    vs, us = np.nonzero(mask)
+    if len(us) < MIN_TOP_PIXELS:
+        return None
+    pts = deproject(us.astype(np.float64), vs.astype(np.float64), depth[vs, us].astype(np.float64), K, T_world_cam)
+    z_top = float(np.percentile(pts[:, 2], 98))
+    top = pts[pts[:, 2] >= z_top - TOP_BAND_M]
+    if len(top) < MIN_TOP_PIXELS:
+        return None
+    rect = cv2.minAreaRect(top[:, :2].astype(np.float32) * 1000.0)  # mm for numerical comfort
+    (cx, cy), (sx, sy), ang = rect
+    if min(sx, sy) / 1000.0 < MIN_TOP_EXTENT_M:
+        return None  # a side face, not a surface a cup can grip
+    h, w = mask.shape
+    partial = bool(us.min() == 0 or vs.min() == 0 or us.max() == w - 1 or vs.max() == h - 1)
+    if blocked is not None and not partial:
+        ring = cv2.dilate(mask.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool) & ~mask
+        partial = bool((ring & blocked).any())
+    top_z = float(np.median(top[:, 2]))
+    yaw = float(np.deg2rad(ang))
+    return Detection(
+        object_class=object_class,
+        score=score,
+        camera=camera,
+        centroid_uv=(float(us.mean()), float(vs.mean())),
+        box_xyxy=(int(us.min()), int(vs.min()), int(us.max()), int(vs.max())),
+        grasp_point=np.array([cx / 1000.0, cy / 1000.0, top_z]),
+        footprint=(cx / 1000.0, cy / 1000.0, sx / 1000.0, sy / 1000.0, yaw),
+        top_z=top_z,
+        pixels=int(len(us)),
+        partial=partial,
+        instance_hint=instance_hint,
+        mask=mask,
+    )

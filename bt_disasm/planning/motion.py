@@ -1,0 +1,258 @@
+"""Motion service: goals from IK, OMPL plans, time parameterisation, time-aware conflict checks, commitment.
+
+Why one service: every behaviour that moves an arm (PlanMove, VacuumGrasp, Drop) needs the same chain, and
+the coordination rule must hold for all of them: a trajectory is committed only after it has been checked,
+instant by instant, against what every other robot has committed (both arms' geometry at the same time,
+with a margin). On a conflict the start is delayed along the same path (velocity tuning); the static plan is
+made against where the others will rest, so some delay always clears it.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from bt_disasm.sim.controller import Segment
+from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
+from bt_disasm.sim.urdf import JOINT_VMAX
+
+from .errors import MotionError
+from .ompl_planner import PlannerOptions, plan_joint_path
+from .scene import PlanningScene
+from .trajectory import Trajectory, time_parameterize
+
+
+@dataclass
+class MotionOptions:
+    planner: PlannerOptions = field(default_factory=PlannerOptions)
+    velocity_scaling: float = 1.0
+    acceleration_scaling: float = 1.0
+    acceleration_rad_s2: float = 2.5
+    tool_speed_m_s: float = 0.25  # Cartesian segments (URScript movel default)
+    tool_accel_m_s2: float = 1.2
+    safety_distance_m: float = 0.03
+    plan_margin_extra_m: float = 0.03  # margin on top of the safety distance for sampled checks
+    check_dt_s: float = 1.0 / 60.0
+    delay_step_s: float = 0.1
+    max_delay_s: float = 30.0
+    cartesian_step_m: float = 0.01
+
+    @property
+    def vmax(self) -> np.ndarray:
+        return np.asarray(JOINT_VMAX) * self.velocity_scaling
+
+    @property
+    def amax(self) -> np.ndarray:
+        return np.full(6, self.acceleration_rad_s2 * self.acceleration_scaling)
+
+    @property
+    def robot_margin(self) -> float:
+        return self.safety_distance_m + self.plan_margin_extra_m
+
+
+@dataclass
+class PlanningStats:
+    queries: int = 0
+    failures: int = 0
+    times_ms: list[float] = field(default_factory=list)
+    delays_s: list[float] = field(default_factory=list)
+    validity_checks: int = 0
+
+    def summary(self) -> dict:
+        t = np.asarray(self.times_ms) if self.times_ms else np.zeros(1)
+        return {
+            "queries": self.queries,
+            "failures": self.failures,
+            "median_ms": float(np.median(t)),
+            "p95_ms": float(np.percentile(t, 95)),
+            "delayed_starts": int(sum(1 for d in self.delays_s if d > 0)),
+            "total_delay_s": float(sum(self.delays_s)),
+        }
+
+
+def cartesian_trajectory(qs: np.ndarray, tool_path: np.ndarray, opts: MotionOptions) -> Trajectory:
+    """Trapezoidal profile along a dense IK path, limited by tool speed and the joint limits (scaled)."""
+    seg_len = np.linalg.norm(np.diff(tool_path, axis=0), axis=1)
+    seg_rot = np.max(np.abs(np.diff(qs, axis=0)), axis=1)
+    # pure rotations (twist) have no tool-path length: count joint motion instead (rad * 0.1 m)
+    seg = np.maximum(seg_len, seg_rot * 0.1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    L = float(s[-1])
+    v = opts.tool_speed_m_s * opts.velocity_scaling
+    a = opts.tool_accel_m_s2 * opts.acceleration_scaling
+    # joint-speed cap: the steepest dq/ds times v must stay under vmax
+    dqds = np.max(np.abs(np.diff(qs, axis=0)) / np.maximum(seg, 1e-9)[:, None] / opts.vmax[None, :])
+    if dqds > 0:
+        v = min(v, 1.0 / dqds)
+    if L < 1e-9:
+        return Trajectory(np.array([0.0, 1e-3]), np.vstack([qs[0], qs[-1]]), np.zeros((2, 6)))
+    t_acc = v / a
+    if v * t_acc >= L:  # triangular
+        t_acc = math.sqrt(L / a)
+        v = a * t_acc
+        T = 2 * t_acc
+    else:
+        T = 2 * t_acc + (L - v * t_acc) / v
+    n = max(2, int(math.ceil(T / 0.01)) + 1)
+    ts = np.linspace(0.0, T, n)
+    ss = np.where(
+        ts < t_acc,
+        0.5 * a * ts**2,
+        np.where(ts > T - t_acc, L - 0.5 * a * (T - ts) ** 2, 0.5 * a * t_acc**2 + v * (ts - t_acc)),
+    )
+    ss = np.clip(ss, 0.0, L)
+    pos = np.column_stack([np.interp(ss, s, qs[:, j]) for j in range(6)])
+    vel = np.gradient(pos, ts, axis=0)
+    vel[0] = vel[-1] = 0.0
+    return Trajectory(ts, pos, vel)
+
+
+class MotionService:
+    def __init__(self, world, scene: PlanningScene, world_model, options: MotionOptions, seed: int = 0):
+        self.world, self.scene, self.opts = world, scene, options
+        self.world_model = world_model
+        self.seed = seed
+        self.stats = PlanningStats()
+        self._query = 0
+        self.planned_paths: list[tuple[str, float, np.ndarray]] = []  # robot, time, tool path (for the recording)
+
+    # ------------------------------------------------------------------ helpers
+    def controller(self, robot: str):
+        return self.world.robots[robot].controller
+
+    def others_rest(self, robot: str) -> dict[str, np.ndarray]:
+        return {n: r.controller.final_q for n, r in self.world.robots.items() if n != robot}
+
+    def start_q(self, robot: str) -> np.ndarray:
+        return self.controller(robot).final_q
+
+    def tool_poses_down(self, robot: str, point, yaw_hint: float) -> list[np.ndarray]:
+        """Tool-down poses at ``point`` for yaws hint, hint+90, +180, +270 (a cup is symmetric enough)."""
+        return [pose_matrix(point, tool_down_rotation(yaw_hint + k * math.pi / 2)) for k in range(4)]
+
+    def sync(self, exclude: set[int] = frozenset()) -> None:
+        """Mirror the world model's active tracks into the planning scene before a query."""
+        self.scene.sync_tracks(self.world_model, exclude)
+
+    def ik_goal(self, robot: str, poses: list[np.ndarray], q_ref, ignore: frozenset[int] = frozenset()) -> np.ndarray:
+        arm = self.scene.arms[robot]
+        others = self.others_rest(robot)
+        cands: list[np.ndarray] = []
+        for T in poses:
+            cands += arm.kin.ik_tool_candidates(T, q_ref, arm.lower, arm.upper)
+        cands.sort(key=lambda q: float(np.sum(np.abs(q - q_ref) * np.array([2, 2, 1.5, 1, 1, 0.5]))))
+        for q in cands:
+            if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
+                return q
+        raise MotionError(f"{robot}: no collision-free IK solution ({len(cands)} candidates)")
+
+    # ------------------------------------------------------------------ planning
+    def plan_to(self, robot: str, goal_q: np.ndarray, label: str) -> Trajectory:
+        """OMPL joint-space plan from where the robot will rest to ``goal_q``, time-parameterised."""
+        arm = self.scene.arms[robot]
+        others = self.others_rest(robot)
+        start = self.start_q(robot)
+        margin = self.opts.robot_margin
+
+        def valid(q) -> bool:
+            return self.scene.state_valid(robot, q, others, frozenset(), margin)
+
+        self._query += 1
+        self.stats.queries += 1
+        t0 = time.perf_counter()
+        res = plan_joint_path(start, goal_q, arm.lower, arm.upper, valid, self.opts.planner, seed=self.seed * 100003 + self._query)
+        self.stats.times_ms.append((time.perf_counter() - t0) * 1000)
+        self.stats.validity_checks += res.validity_checks
+        if not res.ok:
+            self.stats.failures += 1
+            raise MotionError(f"{robot}: {label}: {res.message}")
+        return time_parameterize(res.path, self.opts.vmax, self.opts.amax)
+
+    def cartesian(self, robot: str, poses: list[np.ndarray], ignore: frozenset[int], label: str) -> Trajectory:
+        """Straight-line tool motion through ``poses`` by IK interpolation (closest solution at each step)."""
+        arm = self.scene.arms[robot]
+        others = self.others_rest(robot)
+        q = self.start_q(robot)
+        T_prev = arm.kin.tool_pose(q)
+        qs, tips = [q], [T_prev[:3, 3]]
+        for T_goal in poses:
+            dist = float(np.linalg.norm(T_goal[:3, 3] - T_prev[:3, 3]))
+            R_rel = T_prev[:3, :3].T @ T_goal[:3, :3]
+            ang = math.acos(max(-1.0, min(1.0, (np.trace(R_rel) - 1) / 2)))
+            n = max(1, int(math.ceil(max(dist / self.opts.cartesian_step_m, ang / 0.05))))
+            axis = _rotation_axis(R_rel)
+            for i in range(1, n + 1):
+                f = i / n
+                T = np.eye(4)
+                T[:3, :3] = T_prev[:3, :3] @ _axis_angle(axis, ang * f)
+                T[:3, 3] = T_prev[:3, 3] + f * (T_goal[:3, 3] - T_prev[:3, 3])
+                cands = arm.kin.ik_tool_candidates(T, q, arm.lower, arm.upper)
+                if not cands or np.max(np.abs(cands[0] - q)) > 0.35:
+                    raise MotionError(f"{robot}: {label}: Cartesian path leaves the reachable set")
+                q = cands[0]
+                if not self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
+                    raise MotionError(f"{robot}: {label}: Cartesian path in collision")
+                qs.append(q)
+                tips.append(T[:3, 3])
+            T_prev = T_goal
+        return cartesian_trajectory(np.array(qs), np.array(tips), self.opts)
+
+    # ------------------------------------------------------------------ coordination
+    def commit(self, robot: str, traj: Trajectory, label: str) -> Segment:
+        """Check ``traj`` in time against every other robot's commitments; commit at the earliest clear start."""
+        ctrl = self.controller(robot)
+        now = self.world.time
+        t0 = max(now, ctrl.busy_until)
+        others = {n: r.controller for n, r in self.world.robots.items() if n != robot}
+        if others:
+            horizon = max(c.busy_until for c in others.values())
+            delay = 0.0
+            dt = self.opts.check_dt_s
+            while True:
+                start = t0 + delay
+                end = max(start + traj.duration, horizon) + dt
+                conflict = self._first_conflict(robot, traj, start, end, others)
+                if conflict is None:
+                    break
+                if start > horizon + traj.duration + 1.0 or delay > self.opts.max_delay_s:
+                    raise MotionError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s")
+                delay += self.opts.delay_step_s
+            self.stats.delays_s.append(delay)
+            t0 = t0 + delay
+        seg = ctrl.commit(t0, traj, label)
+        arm = self.scene.arms[robot]
+        tips = np.array([arm.kin.tool_pose(q)[:3, 3] for q in traj.positions[:: max(1, len(traj.positions) // 60)]])
+        self.planned_paths.append((robot, now, tips))
+        return seg
+
+    def _first_conflict(self, robot, traj, start, end, others) -> float | None:
+        ts = np.arange(start, end, self.opts.check_dt_s)
+        mine = traj.sample_many(np.clip(ts - start, 0.0, traj.duration))
+        theirs = {n: c.q_many(ts) for n, c in others.items()}
+        margin = self.opts.robot_margin
+        for k, t in enumerate(ts):
+            qs = {robot: mine[k], **{n: v[k] for n, v in theirs.items()}}
+            if self.scene.min_robot_distance(qs, margin) < margin - 1e-9:
+                return float(t)
+        return None
+
+
+def _rotation_axis(R: np.ndarray) -> np.ndarray:
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    n = np.linalg.norm(v)
+    return v / n if n > 1e-9 else np.array([0.0, 0.0, 1.0])
+
+
+def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
+    x, y, z = axis
+    c, s, C = math.cos(angle), math.sin(angle), 1 - math.cos(angle)
+    return np.array(
+        [
+            [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
+            [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
+            [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
+        ]
+    )

@@ -1,0 +1,205 @@
+"""Collision checking on a PyBullet client of its own that mirrors the cell as the robots know it.
+
+Why a separate client: planning must not disturb the simulation of record, and it must see the world the
+robots *believe in*: fixtures from the cell file, objects as perceived tracks (boxes from the top face down
+to the tray floor: conservative where the camera cannot see), other robots where they will rest, and held
+objects attached to their tool. Self-collision pairs that always touch are disabled by sampling, as MoveIt's
+setup assistant does.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as p
+
+from bt_disasm.sim.kinematics import ArmKinematics, matrix_from_quat, quat_from_matrix, rot_z
+from bt_disasm.sim.world import Box, create_static_boxes, load_arm
+from bt_disasm.worldmodel import Track, WorldModel
+
+GROUP_STATIC, GROUP_ROBOT, GROUP_HELD = 1, 2, 4
+HELD_DEPTH_M = 0.03
+_JOINTS = list(range(6))  # assumed thickness of a held object below the cup (the camera sees only its top)
+
+
+@dataclass
+class _Arm:
+    name: str
+    body: int
+    links: dict[str, int]
+    kin: ArmKinematics
+    lower: np.ndarray
+    upper: np.ndarray
+    disabled: set[tuple[int, int]]
+
+
+def joint_bounds(home_q) -> tuple[np.ndarray, np.ndarray]:
+    """One turn around the home posture per joint (inside +-2 pi), so a plan never goes the long way round."""
+    home = np.asarray(home_q, dtype=float)
+    lo = np.maximum(home - math.pi, -2 * math.pi)
+    hi = np.minimum(home + math.pi, 2 * math.pi)
+    lo[5], hi[5] = -2 * math.pi, 2 * math.pi
+    return lo, hi
+
+
+class PlanningScene:
+    def __init__(self, fixtures: list[Box], robots: list[tuple[str, tuple, float, tuple]], floor_z: float, clearance: float = 0.004):
+        self.client = c = p.connect(p.DIRECT)
+        self.clearance = clearance
+        self.floor_z = floor_z
+        self.static_body = create_static_boxes(c, fixtures)
+        self._filter(self.static_body, GROUP_STATIC, GROUP_ROBOT | GROUP_HELD)
+        self.arms: dict[str, _Arm] = {}
+        self.held: dict[str, tuple[int, np.ndarray]] = {}  # robot -> (body, T_tool_obj)
+        self._q: dict[str, np.ndarray] = {}
+        for name, xyz, yaw, home in robots:
+            body, links = load_arm(c, xyz, yaw, self_collision=True)
+            self._filter(body, GROUP_ROBOT, GROUP_STATIC | GROUP_ROBOT | GROUP_HELD)
+            lo, hi = joint_bounds(home)
+            arm = _Arm(name, body, links, ArmKinematics.at(xyz, yaw), lo, hi, set())
+            self.arms[name] = arm
+            arm.disabled = self._always_colliding_pairs(arm)
+            self.set_q(name, home)
+        self.track_bodies: dict[int, int] = {}
+        self._track_sig: dict[int, tuple] = {}
+        self.checks = 0
+
+    # ------------------------------------------------------------ set-up helpers
+    def _filter(self, body: int, group: int, mask: int) -> None:
+        c = self.client
+        for li in range(-1, p.getNumJoints(body, physicsClientId=c)):
+            p.setCollisionFilterGroupMask(body, li, group, mask, physicsClientId=c)
+
+    def _always_colliding_pairs(self, arm: _Arm, samples: int = 300) -> set[tuple[int, int]]:
+        rng = np.random.default_rng(0)
+        counts: dict[tuple[int, int], int] = {}
+        for _ in range(samples):
+            self._set_joints(arm, rng.uniform(arm.lower, arm.upper))
+            p.performCollisionDetection(physicsClientId=self.client)
+            for pt in p.getContactPoints(bodyA=arm.body, bodyB=arm.body, physicsClientId=self.client):
+                if pt[8] < 0:
+                    key = (min(pt[3], pt[4]), max(pt[3], pt[4]))
+                    counts[key] = counts.get(key, 0) + 1
+        return {k for k, n in counts.items() if n > 0.5 * samples}
+
+    def _set_joints(self, arm: _Arm, q) -> None:
+        p.resetJointStatesMultiDof(arm.body, _JOINTS, [[float(v)] for v in q], physicsClientId=self.client)
+
+    # ------------------------------------------------------------ world state
+    def set_q(self, robot: str, q) -> None:
+        arm = self.arms[robot]
+        self._set_joints(arm, q)
+        self._q[robot] = np.asarray(q, dtype=float)
+        if robot in self.held:
+            body, T_rel = self.held[robot]
+            T = arm.kin.tool_pose(q) @ T_rel
+            p.resetBasePositionAndOrientation(body, T[:3, 3].tolist(), quat_from_matrix(T[:3, :3]).tolist(), physicsClientId=self.client)
+
+    def sync_tracks(self, model: WorldModel, exclude: set[int] = frozenset()) -> None:
+        """Mirror active tracks (minus ``exclude``) as boxes from their top face down to the tray floor."""
+        c = self.client
+        want = {t.id: t for t in model.active() if t.id not in exclude}
+        for tid in list(self.track_bodies):
+            if tid not in want or self._track_sig[tid] != self._sig(want[tid]):
+                p.removeBody(self.track_bodies.pop(tid), physicsClientId=c)
+                del self._track_sig[tid]
+        for tid, t in want.items():
+            if tid in self.track_bodies:
+                continue
+            cx, cy, sx, sy, yaw = t.footprint
+            h = max(0.004, t.top_z - self.floor_z)
+            half = [sx / 2, sy / 2, h / 2]
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+            body = p.createMultiBody(0, col, -1, [cx, cy, self.floor_z + h / 2], quat_from_matrix(rot_z(yaw)).tolist(), physicsClientId=c)
+            self._filter(body, GROUP_STATIC, GROUP_ROBOT | GROUP_HELD)
+            self.track_bodies[tid] = body
+            self._track_sig[tid] = self._sig(t)
+
+    @staticmethod
+    def _sig(t: Track) -> tuple:
+        return (round(t.top_z, 4), *(round(v, 4) for v in t.footprint))
+
+    def attach(self, robot: str, track: Track, q_now) -> None:
+        """Attach a box for the held object under the cup (its perceived footprint, an assumed depth)."""
+        self.detach(robot)
+        c = self.client
+        cx, cy, sx, sy, yaw = track.footprint
+        half = [max(sx / 2 - 0.002, 0.004), max(sy / 2 - 0.002, 0.004), HELD_DEPTH_M / 2]
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+        body = p.createMultiBody(0, col, -1, [0, 0, -5], physicsClientId=c)
+        self._filter(body, GROUP_HELD, GROUP_STATIC | GROUP_ROBOT)
+        T_tool = self.arms[robot].kin.tool_pose(q_now)
+        T_obj = np.eye(4)
+        T_obj[:3, :3] = rot_z(yaw)
+        T_obj[:3, 3] = [cx, cy, track.top_z - 0.004 - HELD_DEPTH_M / 2]
+        self.held[robot] = (body, np.linalg.inv(T_tool) @ T_obj)
+        self.set_q(robot, q_now)
+
+    def detach(self, robot: str) -> None:
+        h = self.held.pop(robot, None)
+        if h is not None:
+            p.removeBody(h[0], physicsClientId=self.client)
+
+    # ------------------------------------------------------------ queries
+    def state_valid(self, robot: str, q, others: dict[str, np.ndarray] | None = None, ignore_bodies: frozenset[int] = frozenset(), robot_margin: float = 0.0) -> bool:
+        """``robot`` at ``q`` is free of self, fixture, track and other-robot collisions."""
+        self.checks += 1
+        c = self.client
+        arm = self.arms[robot]
+        self.set_q(robot, q)
+        if others:
+            for n, oq in others.items():
+                self.set_q(n, oq)
+        p.performCollisionDetection(physicsClientId=c)
+        bodies = [arm.body] + ([self.held[robot][0]] if robot in self.held else [])
+        held_body = self.held[robot][0] if robot in self.held else None
+        for body in bodies:
+            for pt in p.getContactPoints(bodyA=body, physicsClientId=c):
+                other, la, lb, dist = pt[2], pt[3], pt[4], pt[8]
+                if other in ignore_bodies:
+                    continue
+                if body == arm.body and other == arm.body:
+                    if (min(la, lb), max(la, lb)) in arm.disabled:
+                        continue
+                    limit = 0.0
+                elif other == held_body or (body == held_body and other == arm.body):
+                    continue  # the held object and its own arm
+                elif body == arm.body and other == self.static_body and la == -1:
+                    continue  # the base sits on the table
+                else:
+                    limit = self.clearance
+                if dist < limit and self._confirm(body, other, la, lb, limit):
+                    return False
+        if others and robot_margin > 0:
+            for n in others:
+                ob = self.arms[n].body
+                if p.getClosestPoints(arm.body, ob, robot_margin, physicsClientId=c):
+                    return False
+        return True
+
+    def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> bool:
+        # PyBullet keeps stale contact points between detections: ask the pair once more.
+        return bool(p.getClosestPoints(a, b, limit, linkIndexA=la, linkIndexB=lb, physicsClientId=self.client))
+
+    def min_robot_distance(self, qs: dict[str, np.ndarray], margin: float) -> float:
+        """Smallest distance between any two robots (with held objects) at ``qs``, capped at ``margin``."""
+        c = self.client
+        for n, q in qs.items():
+            self.set_q(n, q)
+        names = list(qs)
+        best = margin
+        for i, a in enumerate(names):
+            ba = [self.arms[a].body] + ([self.held[a][0]] if a in self.held else [])
+            for bname in names[i + 1 :]:
+                bb = [self.arms[bname].body] + ([self.held[bname][0]] if bname in self.held else [])
+                for x in ba:
+                    for y in bb:
+                        for pt in p.getClosestPoints(x, y, best, physicsClientId=c):
+                            best = min(best, pt[8])
+        return best
+
+    def close(self) -> None:
+        if p.isConnected(self.client):
+            p.disconnect(self.client)

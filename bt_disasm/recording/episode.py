@@ -1,0 +1,127 @@
+"""Feeds one episode into a Recorder: robots, objects, cameras, paths, tree status changes, events, metrics.
+
+Why a bridge apart from the Recorder: the Recorder knows Rerun, not robots; this module knows the episode
+(world, services, tree) and decides what a user wants to look at, tick by tick, cheaply.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import py_trees
+
+from bt_disasm.sim.kinematics import quat_from_matrix, rot_z
+from bt_disasm.sim.urdf import LINK_SHAPES
+
+from .recorder import CameraFrame, Detection2D, Geometry, Recorder
+
+
+def _rgb(c) -> tuple[int, int, int]:
+    return tuple(int(round(255 * v)) for v in c[:3])  # type: ignore[return-value]
+
+
+def _shape_geometry(s) -> Geometry:
+    import pybullet as p
+
+    q = p.getQuaternionFromEuler(s.rpy)
+    return Geometry(kind=s.kind, size=tuple(s.size), position=tuple(s.xyz), quaternion_xyzw=tuple(q), color=_rgb(s.rgba))
+
+
+class EpisodeRecorder:
+    def __init__(self, path: Path, episode, recording_id: str):
+        self.ep = episode
+        w = episode.world
+        self.link_names = {n: list(r.links) for n, r in w.robots.items()}
+        self.rec = Recorder(path, recording_id=recording_id, robots=self.link_names, cameras=list(w.robots))
+        classes = list(episode.pack.classes)
+        self.class_ids = {c: i + 1 for i, c in enumerate(classes)}
+        palette = [(40, 120, 230), (240, 220, 40), (230, 60, 50), (150, 90, 200), (90, 90, 90), (170, 170, 185)]
+        ctx = {i + 1: (c, palette[i % len(palette)]) for i, c in enumerate(classes)}
+        ctx[len(classes) + 1] = ("robot", (60, 200, 255))
+        ctx[len(classes) + 2] = ("fixture", (110, 110, 110))
+        self.robot_id, self.fixture_id = len(classes) + 1, len(classes) + 2
+        self.rec.log_annotation_context(ctx)
+        for name, r in w.robots.items():
+            for link in r.links:
+                shapes = LINK_SHAPES.get(link, ())
+                if shapes:
+                    self.rec.log_static_geometry(f"world/robots/{name}/{link}", [_shape_geometry(s) for s in shapes])
+        for b in w.fixtures:
+            self.rec.log_static_geometry(f"world/cell/{b.name}", [Geometry("box", b.size, b.center, color=_rgb(b.color))])
+        for name, o in w.objects.items():
+            s = o.spec
+            kind = "box" if s.shape == "box" else "cylinder"
+            self.rec.log_static_geometry(f"world/objects/{name}", [Geometry(kind, tuple(s.size), color=_rgb(s.color))])
+        self.object_names = tuple(w.objects)
+        self._statuses: dict[str, str] = {}
+        self._n_events = 0
+        self._n_res = 0
+        self._n_paths = 0
+        self._seg_lut: dict[int, int] = {o.body: self.class_ids.get(o.spec.object_class, 0) for o in w.objects.values()}
+        for r in w.robots.values():
+            self._seg_lut[r.body] = self.robot_id
+        self._seg_lut[w.static_body] = self.fixture_id
+
+    def _node_path(self, node) -> str:
+        return node.name.removeprefix("robots.").replace(".", "/")
+
+    def after_tick(self, tick: int) -> None:
+        ep, rec = self.ep, self.rec
+        w, sv = ep.world, ep.services
+        t = w.time
+        for n in w.robots:
+            pos, quat = w.link_poses(n)
+            rec.log_link_poses(tick, t, n, pos, quat)
+        poses = [w.object_pose(n) for n in self.object_names]
+        rec.log_object_poses(tick, t, self.object_names, np.array([p_[0] for p_ in poses]), np.array([p_[1] for p_ in poses]))
+        for node in ep.tree.root.iterate():
+            new = node.status.value
+            old = self._statuses.get(node.name, "INVALID")
+            if new != old:
+                rec.log_status_change(tick, t, self._node_path(node), old, new)
+                self._statuses[node.name] = new
+        for robot, (image, dets) in list(sv.last_frames.items()):
+            seg = np.zeros(image.seg_body.shape, np.int32)
+            for body, cid in self._seg_lut.items():
+                seg[image.seg_body == body] = cid
+            R, tr = image.T_world_cam[:3, :3], image.T_world_cam[:3, 3]
+            frame = CameraFrame(
+                rgb=image.rgb,
+                depth_m=image.depth_m,
+                segmentation=seg,
+                fx=float(image.K[0, 0]),
+                fy=float(image.K[1, 1]),
+                cx=float(image.K[0, 2]),
+                cy=float(image.K[1, 2]),
+                position=tr.tolist(),
+                quaternion_xyzw=quat_from_matrix(R).tolist(),
+                detections=[
+                    Detection2D(d.object_class, d.box_xyxy, d.centroid_uv, d.score, d.grasp_point.tolist()) for d in dets
+                ],
+            )
+            rec.log_camera(tick, t, robot, frame)
+        sv.last_frames.clear()
+        paths = sv.motion.planned_paths
+        for robot, _, pts in paths[self._n_paths :]:
+            rec.log_path(tick, t, robot, "planned", pts)
+        self._n_paths = len(paths)
+        for tt, lvl, txt in sv.events[self._n_events :]:
+            rec.log_event(tick, t, txt, lvl)
+        self._n_events = len(sv.events)
+        for tt, txt in sv.reservations.events[self._n_res :]:
+            rec.log_event(tick, t, txt, "INFO", entity="log/reservations")
+        self._n_res = len(sv.reservations.events)
+        if tick % 3 == 0:
+            rec.log_scalar(tick, t, "removed", float(sum(o.removed for o in w.objects.values())))
+            rec.log_scalar(tick, t, "robot_separation_m", float(ep.monitor.last_separation_m))
+
+    def close(self, report: dict) -> None:
+        rec = self.rec
+        w = self.ep.world
+        for robot, pts in self.ep.executed.items():
+            if len(pts) > 1:
+                rec.log_path(0, 0.0, robot, "executed", np.array(pts))
+        rec.log_event(0, w.time, "report: " + json.dumps({k: report[k] for k in ("removed", "total", "makespan_s", "collisions", "min_separation_m")}), "INFO")
+        rec.close()

@@ -1,0 +1,68 @@
+"""Paper-style tables (Tables 1 and 2: object, robot, removal time, path length; totals per robot)."""
+
+from __future__ import annotations
+
+from rich.console import Console
+from rich.table import Table
+
+# The paper's figures (shared/REFERENCE.md): alternating protocol, makespan = sum of per-object times.
+PAPER = {
+    "RRT": {"makespan_s": 543.06, "path_r1_cm": 3528.66, "path_r2_cm": 3397.33},
+    "RRTConnect": {"makespan_s": 541.89, "path_r1_cm": 3531.10, "path_r2_cm": 3393.29},
+    "RRTstar": {"makespan_s": 547.27, "path_r1_cm": 3532.93, "path_r2_cm": 3384.68},
+}
+
+
+def object_table(report: dict) -> Table:
+    t = Table(title=f"Removal per object — {report['tree']} on {report['cell']}, planner {report['planner']}, seed {report['seed']}")
+    t.add_column("#", justify="right")
+    t.add_column("Object")
+    t.add_column("Robot")
+    t.add_column("Start (s)", justify="right")
+    t.add_column("Removal time (s)", justify="right")
+    t.add_column("Path length (cm)", justify="right")
+    t.add_column("Bin")
+    order = {n: i for i, n in enumerate(report["removal_order"])}
+    rows = sorted(report["objects"], key=lambda o: order.get(o["name"], 10**6))
+    for i, o in enumerate(rows, 1):
+        ok = "✓" if o["in_correct_bin"] else "✗"
+        t.add_row(
+            str(i),
+            o["name"],
+            o["robot"] or "-",
+            f"{o['t_start']:.2f}" if o["t_start"] is not None else "-",
+            f"{o['removal_time_s']:.2f}" if o["removal_time_s"] is not None else "-",
+            f"{o['path_length_m'] * 100:.1f}" if o["path_length_m"] is not None else "-",
+            f"{o['bin'] or '-'} {ok}",
+        )
+    for name, r in report["robots"].items():
+        t.add_row("", f"Total {name}", name, "", f"{r['removal_time_s']:.2f}", f"{r['path_length_m'] * 100:.1f}", f"{r['objects']} objects", style="bold")
+    return t
+
+
+def summary_table(report: dict) -> Table:
+    t = Table(title="Summary (ours vs the paper, whose robots take turns)")
+    t.add_column("")
+    t.add_column("ours", justify="right")
+    t.add_column("paper", justify="right")
+    paper = PAPER.get(report["planner"], {})
+    names = list(report["robots"])
+    t.add_row("objects removed / in the right bin", f"{report['removed']}/{report['total']} · {report['in_correct_bin']}", "24/24")
+    t.add_row("makespan (s)", f"{report['makespan_s']:.2f}", f"{paper.get('makespan_s', float('nan')):.2f}" if paper else "-")
+    if len(names) >= 2 and paper:
+        for k, n in enumerate(names[:2]):
+            key = "path_r1_cm" if k == 0 else "path_r2_cm"
+            t.add_row(f"path {n} (cm)", f"{report['robots'][n]['path_length_m'] * 100:.1f}", f"{paper[key]:.2f}")
+    t.add_row("collisions", str(report["collisions"]), "-")
+    t.add_row("min robot separation (m)", f"{report['min_separation_m']:.3f}", "-")
+    pl = report["planning"]
+    t.add_row("planning queries / failures", f"{pl['queries']} / {pl['failures']}", "-")
+    t.add_row("planning median / p95 (ms)", f"{pl['median_ms']:.1f} / {pl['p95_ms']:.1f}", "-")
+    t.add_row("wall-clock (s)", f"{report['wall_time_s']:.2f}", "-")
+    return t
+
+
+def print_report(report: dict, console: Console | None = None) -> None:
+    console = console or Console()
+    console.print(object_table(report))
+    console.print(summary_table(report))

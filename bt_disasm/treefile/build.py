@@ -1,0 +1,85 @@
+"""Build py_trees trees from a :class:`TreeDocument` with py_trees' own XML builder, and export XML.
+
+Building goes through exactly the calls ``parse_behaviour_tree_xml`` makes (index, top-level
+remapping, recursive build, duplicate-name check), so a YAML tree behaves precisely like the XML that
+:func:`to_xml` writes for it.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import py_trees
+from py_trees.parsers.behaviour_tree_xml import build_bt_index, build_subtree_remapping, build_tree_from_xml
+from py_trees.ports_utils import NOOP_LOGGER, PortsLogger
+
+from .diagnostics import Diagnostic, TreeFileError
+from .document import TreeDocument
+from .reader import parse_tree_file
+from .validate import validate
+
+
+def build_tree(
+    doc: TreeDocument, registry: Mapping[str, Any], logger: PortsLogger | None = None
+) -> py_trees.behaviour.Behaviour:
+    """Validate *doc*, then build its main tree; raises :class:`TreeFileError` listing every problem.
+
+    ``registry`` maps tags to PortsMixin classes (or ``functools.partial`` of them), as for py_trees'
+    ``parse_behaviour_tree_xml``.
+    """
+    errors = validate(doc, registry)
+    if errors:
+        raise TreeFileError(errors)
+    logger = logger or NOOP_LOGGER
+    main_id = doc.main_tree_id
+    assert main_id is not None  # validate() reports a missing main tree
+    bt_index = build_bt_index(doc.root)
+    bt_elem = bt_index[main_id]
+    where = doc.location(bt_elem)
+    try:
+        remapping_table = build_subtree_remapping(bt_elem, bt_index, {}, "/", logger)
+        tree = build_tree_from_xml(
+            bt_elem,
+            remapping_table=remapping_table,
+            node_registry=dict(registry),
+            bt_index=bt_index,
+            logger=logger,
+            subtree_namespace="/",
+            parent_names_str="",
+        )
+    except Exception as e:  # a problem validation did not foresee: still report it as a tree-file error
+        raise TreeFileError([Diagnostic.at(where, f"py_trees could not build tree '{main_id}': {e}")]) from e
+    # The same consistency check parse_behaviour_tree_xml runs (validation predicts it with line numbers).
+    seen: set[str] = set()
+    for node in tree.iterate():
+        if node.name in seen:
+            raise TreeFileError([Diagnostic.at(
+                where, f"duplicate node name '{node.name}'", "assign explicit names to parent nodes"
+            )])
+        seen.add(node.name)
+    return tree
+
+
+def load_tree(
+    path: str | os.PathLike[str], robots: Sequence[str], registry: Mapping[str, Any],
+    logger: PortsLogger | None = None,
+) -> py_trees.behaviour.Behaviour:
+    """Parse a tree file (YAML or XML) and build its main tree."""
+    return build_tree(parse_tree_file(path, robots), registry, logger)
+
+
+def to_xml(doc: TreeDocument) -> str:
+    """The document as pretty BehaviorTree.CPP v4 XML (includes inlined, PerRobot expanded).
+
+    Raises :class:`TreeFileError` if the file had nodes that could not be read, since there is then
+    no faithful XML for it.
+    """
+    if doc.diagnostics:
+        raise TreeFileError(doc.diagnostics)
+    root = copy.deepcopy(doc.root)
+    ET.indent(root, space="  ")
+    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"

@@ -1,0 +1,349 @@
+"""Checks on a :class:`TreeDocument` that run before anything is built.
+
+py_trees' builder stops at the first problem, often with a bare KeyError or assertion and no hint of
+where in the file it was; these checks find every problem we can foresee, each with its position.
+Each check is a small method on :class:`_Validator`, so adding one means adding a method.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping
+from typing import Any
+
+from py_trees.parsers.behaviour_tree_xml import is_key
+from py_trees.ports import CONST_PREFIX, DOT_REPLACEMENT
+
+from .diagnostics import Diagnostic, Location, did_you_mean, sorted_diagnostics
+from .document import MAIN_TREE_ATTR, TreeDocument
+from .nodes import (
+    COMPOSITE_ATTRIBUTES,
+    PARALLEL_POLICIES,
+    NodeKind,
+    NodeSpec,
+    classify,
+    constructor_params,
+    known_tags,
+    literal_problem,
+    takes_python_object,
+)
+
+SUBTREE_OWN_ATTRIBUTES = ("ID", "name")
+
+
+def validate(doc: TreeDocument, registry: Mapping[str, Any]) -> list[Diagnostic]:
+    """Return every problem in *doc* (reading problems included), sorted by position; ``[]`` if none."""
+    return _Validator(doc, registry).run()
+
+
+class _Validator:
+    """One validation pass over a document; collects diagnostics instead of stopping at the first."""
+
+    def __init__(self, doc: TreeDocument, registry: Mapping[str, Any]) -> None:
+        self.doc = doc
+        self.registry = registry
+        self.trees = doc.trees
+        self.errors: list[Diagnostic] = list(doc.diagnostics)
+        self._used_keys: dict[str, set[str]] = {}
+
+    def error(self, loc: Location, message: str, hint: str = "") -> None:
+        self.errors.append(Diagnostic.at(loc, message, hint))
+
+    def run(self) -> list[Diagnostic]:
+        main_ok = self.check_main_tree()
+        for bt in self.trees.values():
+            self.check_tree(bt)
+        acyclic = self.check_subtree_recursion()
+        if main_ok and acyclic:
+            self.check_unique_names(self.trees[self.doc.main_tree_id or ""])
+        return sorted_diagnostics(self.errors)
+
+    # -- document level --------------------------------------------------------------------------
+    def check_main_tree(self) -> bool:
+        main = self.doc.main_tree_id
+        if main is None:
+            return False  # the reader already said why
+        if main not in self.trees:
+            self.error(self.doc.location(self.doc.root, MAIN_TREE_ATTR), f"main tree '{main}' is not defined",
+                       did_you_mean(main, self.trees) or f"trees: {', '.join(self.trees) or 'none'}")
+            return False
+        return True
+
+    def check_subtree_recursion(self) -> bool:
+        """py_trees expands SubTrees while building, so a tree that contains itself never finishes."""
+        graph = {tid: [e for e in bt.iter() if classify(e.tag, self.registry).kind is NodeKind.SUBTREE]
+                 for tid, bt in self.trees.items()}
+        state: dict[str, str] = {}  # tree ID -> "active" | "done"
+        acyclic = True
+
+        def visit(tree_id: str, path: list[str]) -> None:
+            nonlocal acyclic
+            state[tree_id] = "active"
+            for sub in graph[tree_id]:
+                target = sub.get("ID", "")
+                if target not in self.trees:
+                    continue
+                if state.get(target) == "active":
+                    cycle = path[path.index(target):] + [target]
+                    self.error(self.doc.location(sub), f"SubTree recursion: {' -> '.join(cycle)}",
+                               "a tree cannot contain itself, even through other trees")
+                    acyclic = False
+                elif target not in state:
+                    visit(target, path + [target])
+            state[tree_id] = "done"
+
+        for tree_id in self.trees:
+            if tree_id not in state:
+                visit(tree_id, [tree_id])
+        return acyclic
+
+    def check_unique_names(self, main: ET.Element) -> None:
+        """Predict py_trees' node names (parent names joined by '.') and namespaces; both must be unique.
+
+        py_trees refuses duplicate node names after building; here we can say which line. Two SubTrees
+        with the same name in one namespace would also silently share all their blackboard keys.
+        """
+        names: dict[str, Location] = {}
+        namespaces: dict[str, Location] = {}
+
+        def walk(elem: ET.Element, prefix: str, namespace: str) -> None:
+            spec = classify(elem.tag, self.registry)
+            if spec.kind is NodeKind.SUBTREE:
+                name, target = elem.get("name"), self.trees.get(elem.get("ID", ""))
+                if not name or target is None:
+                    return  # unnamed SubTrees get a UUID namespace: nothing can clash
+                loc = self.doc.location(elem)
+                ns = namespace.rstrip("/") + "/" + name
+                if ns in namespaces:
+                    self.error(loc, f"two SubTrees use the blackboard namespace '{ns}'",
+                               f"the other is at {namespaces[ns]}; give them different names")
+                    return
+                namespaces[ns] = loc
+                walk(target, f"{prefix}.{name}" if prefix else name, ns)
+                return
+            if elem.tag == "BehaviorTree":
+                for child in elem:
+                    walk(child, prefix, namespace)
+                return
+            child_prefix = prefix
+            explicit = elem.get("name")
+            if explicit and spec.kind is not NodeKind.INVALID:
+                full = f"{prefix}.{explicit}" if prefix else explicit
+                loc = self.doc.location(elem, "name")
+                if full in names:
+                    self.error(loc, f"duplicate node name '{full}'",
+                               f"also used at {names[full]}; py_trees needs unique names, rename one")
+                else:
+                    names[full] = loc
+                child_prefix = full
+            for child in elem:
+                walk(child, child_prefix, namespace)
+
+        walk(main, "", "/")
+
+    # -- per tree and per node --------------------------------------------------------------------
+    def check_tree(self, bt: ET.Element) -> None:
+        roots = list(bt)
+        tree_id = bt.get("ID", "")
+        if len(roots) != 1:
+            self.error(self.doc.location(bt), f"tree '{tree_id}' must have exactly one root node, found {len(roots)}",
+                       "wrap them in a Sequence" if roots else "")
+        for attr, value in bt.attrib.items():
+            if attr != "ID":
+                self.check_value(value, self.doc.location(bt, attr))
+        for root in roots:
+            self.check_node(root, bt)
+
+    def check_node(self, elem: ET.Element, bt: ET.Element) -> None:
+        """Check *elem* and its children; *bt* is the enclosing <BehaviorTree>."""
+        spec = classify(elem.tag, self.registry)
+        loc = self.doc.location(elem)
+        children = list(elem)
+        if spec.problem:
+            self.error(loc, spec.problem)
+        elif spec.kind is NodeKind.UNKNOWN:
+            self.error(loc, f"unknown node type '{elem.tag}'",
+                       did_you_mean(elem.tag, known_tags(self.registry))
+                       or "leaves must be in the registry given to the loader")
+        elif spec.kind is NodeKind.SUBTREE:
+            self.check_subtree(elem)
+        elif spec.kind is not NodeKind.INVALID:
+            if spec.has_ports:
+                self.check_port_attributes(elem, spec)
+            elif spec.kind is NodeKind.COMPOSITE:
+                self.check_composite_attributes(elem)
+            else:
+                self.check_decorator_attributes(elem, spec, bt)
+        self.check_child_count(elem, spec, len(children))
+        for child in children:
+            self.check_node(child, bt)
+
+    def check_child_count(self, elem: ET.Element, spec: NodeSpec, count: int) -> None:
+        loc = self.doc.location(elem)
+        tag = elem.tag
+        if spec.kind is NodeKind.DECORATOR and count != 1:
+            self.error(loc, f"decorator '{tag}' must have exactly one child, found {count}",
+                       "give it one `child:`; wrap several nodes in a Sequence" if count else "add a `child:`")
+        elif spec.kind is NodeKind.COMPOSITE and count == 0:
+            self.error(loc, f"composite '{tag}' has no children", "add a `children:` list")
+        elif spec.kind in (NodeKind.LEAF, NodeKind.SUBTREE) and count and not spec.problem:
+            what = "a SubTree" if spec.kind is NodeKind.SUBTREE else f"leaf '{tag}'"
+            self.error(loc, f"{what} cannot have children, found {count}")
+
+    # -- attributes -------------------------------------------------------------------------------
+    def check_value(self, value: str, loc: Location) -> bool | None:
+        """Check a value's `{key}` syntax; True for a key, False for a literal, None if malformed."""
+        try:
+            match = is_key(value)
+        except ValueError:
+            self.error(loc, f"malformed blackboard reference '{value}'",
+                       "a key is the whole value in one pair of braces, e.g. \"{target}\"")
+            return None
+        if match is None:
+            if CONST_PREFIX in value or DOT_REPLACEMENT in value:
+                self.error(loc, f"value '{value}' contains text py_trees reserves for constants")
+                return None
+            return False
+        key = match.group(1)
+        if key.startswith(("/", "@")):
+            self.error(
+                loc, f"root blackboard key '{value}' is not supported",
+                f"py_trees' builder would scope it inside the subtree ('<namespace>/{key}'), so it would not be "
+                f"shared; bind a tree port instead and pass it down from the main tree, e.g. "
+                f"`PerRobot: {{ID: ..., {key.lstrip('/@')}: \"{{{key.lstrip('/@')}}}\"}}`",
+            )
+            return None
+        return True
+
+    def _literal(self, value: str, annotation: Any, loc: Location, what: str) -> None:
+        problem = literal_problem(value, annotation)
+        if problem:
+            self.error(loc, f"{what}: {problem}")
+
+    def check_port_attributes(self, elem: ET.Element, spec: NodeSpec) -> None:
+        assert spec.cls is not None
+        cls: Any = spec.cls
+        inputs, outputs = cls.input_ports(), cls.output_ports()
+        params = {n: p for n, p in constructor_params(cls).items() if n not in inputs and n not in outputs}
+        tag = elem.tag
+        for attr, value in elem.attrib.items():
+            if attr == "name":
+                continue
+            loc = self.doc.location(elem, attr)
+            kind = self.check_value(value, loc)
+            if attr in inputs:
+                if kind is False:
+                    self._literal(value, inputs[attr].data_type, loc, f"input port '{attr}' of '{tag}'")
+            elif attr in outputs:
+                if kind is False:
+                    self.error(loc, f"output port '{attr}' of '{tag}' must be bound to a blackboard key",
+                               f"write `{attr}: \"{{{attr}}}\"`")
+            elif attr in params:
+                if kind is True:
+                    self.error(loc, f"'{attr}' is a constructor argument of '{tag}', not a port: "
+                               "it takes a literal value, not a blackboard key")
+                elif kind is False:
+                    self._literal(value, params[attr].annotation, loc, f"argument '{attr}' of '{tag}'")
+            else:
+                choices = [*inputs, *outputs, *params, "name"]
+                self.error(loc, f"'{tag}' has no port or argument '{attr}'",
+                           did_you_mean(attr, choices) or f"it has: {', '.join(choices)}")
+        loc = self.doc.location(elem)
+        for port, info in inputs.items():
+            if info.required and not info.has_default and port not in elem.attrib:
+                self.error(loc, f"required input port '{port}' of '{tag}' is not set",
+                           f"bind it to a key (`{port}: \"{{{port}}}\"`) or give a value")
+        for param in params.values():
+            if param.required and param.name not in elem.attrib and param.name not in spec.bound:
+                self.error(loc, f"'{tag}' needs the constructor argument '{param.name}'",
+                           "set it as an attribute, or bind it with functools.partial in the registry")
+
+    def check_composite_attributes(self, elem: ET.Element) -> None:
+        allowed = COMPOSITE_ATTRIBUTES[elem.tag.lower()]
+        for attr, value in elem.attrib.items():
+            if attr == "name":
+                continue
+            loc = self.doc.location(elem, attr)
+            if attr not in allowed:
+                self.error(loc, f"'{elem.tag}' has no attribute '{attr}'",
+                           did_you_mean(attr, allowed) or f"it takes: name, {', '.join(allowed)}")
+            elif attr == "memory" and value.lower() not in ("true", "false"):
+                self.error(loc, f"memory of '{elem.tag}' must be true or false, not '{value}'")
+            elif attr == "policy" and value not in PARALLEL_POLICIES:
+                hint = ("py_trees' builder cannot construct it (it needs the selected children)"
+                        if value == "success_on_selected" else did_you_mean(value, PARALLEL_POLICIES))
+                self.error(loc, f"Parallel policy must be one of {', '.join(PARALLEL_POLICIES)}, not '{value}'",
+                           hint)
+
+    def check_decorator_attributes(self, elem: ET.Element, spec: NodeSpec, bt: ET.Element) -> None:
+        assert spec.cls is not None
+        params = constructor_params(spec.cls)
+        tag = elem.tag
+        for attr, value in elem.attrib.items():
+            if attr == "name":
+                continue
+            loc = self.doc.location(elem, attr)
+            if attr not in params:
+                self.error(loc, f"'{tag}' has no argument '{attr}'",
+                           did_you_mean(attr, params) or f"it takes: {', '.join(['name', *params])}")
+                continue
+            kind = self.check_value(value, loc)
+            if takes_python_object(params[attr].annotation):
+                self.error(loc, f"argument '{attr}' of '{tag}' needs a Python object, which a tree file cannot give")
+            elif kind is False:
+                self._literal(value, params[attr].annotation, loc, f"argument '{attr}' of '{tag}'")
+            elif kind is True and value[1:-1] not in bt.attrib:
+                # py_trees resolves such a key while building, so it must be a port of the enclosing tree
+                # (whose value, default or passed in by the SubTree, is a constant).
+                self.error(loc, f"argument '{attr}' of '{tag}' is the key '{value}', which is not a port of tree "
+                           f"'{bt.get('ID')}'", "built-in node arguments must be constant when the tree is built: "
+                           f"give a value, or declare '{value[1:-1]}' in the tree's _ports")
+        for param in params.values():
+            if param.required and param.name not in elem.attrib:
+                if takes_python_object(param.annotation):
+                    self.error(self.doc.location(elem), f"'{tag}' needs a Python object for '{param.name}', "
+                               "so it cannot be used in a tree file", "write a PortsMixin leaf instead")
+                else:
+                    self.error(self.doc.location(elem), f"'{tag}' needs the argument '{param.name}'")
+
+    def check_subtree(self, elem: ET.Element) -> None:
+        loc = self.doc.location(elem)
+        tree_id = elem.get("ID")
+        for attr, value in elem.attrib.items():
+            if attr not in SUBTREE_OWN_ATTRIBUTES:
+                self.check_value(value, self.doc.location(elem, attr))
+        if not tree_id:
+            self.error(loc, "a SubTree needs an ID (the tree to instantiate)")
+            return
+        if tree_id not in self.trees:
+            self.error(self.doc.location(elem, "ID"), f"unknown SubTree ID '{tree_id}'",
+                       did_you_mean(tree_id, self.trees) or f"trees: {', '.join(self.trees) or 'none'}")
+            return
+        used = self.used_keys(tree_id)
+        for attr in elem.attrib:
+            if attr in SUBTREE_OWN_ATTRIBUTES or attr in used or self.doc.source.is_generated(elem, attr):
+                continue
+            hint = did_you_mean(attr, used) or (f"'{tree_id}' uses: {', '.join(sorted(used))}" if used else "")
+            if attr.startswith("_"):
+                hint = "BT.CPP special attributes such as _autoremap are not supported by py_trees"
+            self.error(self.doc.location(elem, attr),
+                       f"SubTree attribute '{attr}' is not a port of tree '{tree_id}' (not in its _ports, "
+                       "and no node in it uses that key)", hint)
+
+    def used_keys(self, tree_id: str) -> set[str]:
+        """Port names of a tree: its declared `_ports` plus every `{key}` its nodes refer to."""
+        if tree_id not in self._used_keys:
+            bt = self.trees[tree_id]
+            used = {a for a in bt.attrib if a != "ID"}
+            for elem in bt.iter():
+                if elem is bt:
+                    continue
+                for value in elem.attrib.values():
+                    try:
+                        match = is_key(value)
+                    except ValueError:
+                        continue
+                    if match:
+                        used.add(match.group(1))
+            self._used_keys[tree_id] = used
+        return self._used_keys[tree_id]

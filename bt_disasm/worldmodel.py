@@ -1,0 +1,168 @@
+"""The shared world model: object tracks fused from every robot's camera, with their lifecycle.
+
+Why one model for all robots: it is the only truth the robots share (the paper passes it as a ROS message;
+here it sits on the blackboard at ``/objects``). Perception adds and updates tracks; only the gripper and
+Drop move a track to grasped/removed, so an object hidden under an arm is not taken for gone.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from .perception.detection import Detection
+
+
+class TrackState(str, Enum):
+    DETECTED = "detected"
+    CLAIMED = "claimed"
+    GRASPED = "grasped"
+    REMOVED = "removed"
+    LOST = "lost"  # seen to be gone without a grasp (a false detection, or knocked away)
+
+
+ACTIVE = (TrackState.DETECTED, TrackState.CLAIMED)
+
+
+@dataclass
+class Track:
+    id: int
+    object_class: str
+    grasp_point: np.ndarray
+    footprint: tuple[float, float, float, float, float]  # cx, cy, sx, sy, yaw
+    top_z: float
+    confidence: float
+    first_seen: float
+    last_seen: float
+    observations: int = 1
+    partial: bool = False
+    state: TrackState = TrackState.DETECTED
+    owner: str | None = None
+    misses: int = 0
+    cameras: set[str] = field(default_factory=set)
+    # filled by the gripper when it takes the object (the simulator's name, for the report only)
+    object_name: str | None = None
+
+    @property
+    def label(self) -> str:
+        return f"{self.object_class}#{self.id}"
+
+    def corners(self) -> np.ndarray:
+        cx, cy, sx, sy, yaw = self.footprint
+        c, s = math.cos(yaw), math.sin(yaw)
+        R = np.array([[c, -s], [s, c]])
+        half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
+        return half @ R.T + np.array([cx, cy])
+
+
+def footprint_overlap(a: Track, b: Track) -> float:
+    """Area of the intersection of two footprints over the smaller one's area (0..1), via polygon clipping."""
+    import cv2
+
+    pa = a.corners().astype(np.float32)
+    pb = b.corners().astype(np.float32)
+    area, _ = cv2.intersectConvexConvex(pa * 1000, pb * 1000)
+    smaller = min(a.footprint[2] * a.footprint[3], b.footprint[2] * b.footprint[3]) * 1e6
+    return float(area / smaller) if smaller > 0 else 0.0
+
+
+class WorldModel:
+    """Object tracks; association by class and footprint overlap, never by simulator identity."""
+
+    def __init__(self, workspace_min, workspace_max):
+        self.tracks: dict[int, Track] = {}
+        self._next = 1
+        self.ws_min = np.asarray(workspace_min, dtype=float)
+        self.ws_max = np.asarray(workspace_max, dtype=float)
+        self.version = 0  # bumps on every change, so behaviours can tell when to look again
+
+    # ---------------------------------------------------------------- queries
+    def active(self) -> list[Track]:
+        return [t for t in self.tracks.values() if t.state in ACTIVE]
+
+    def unfinished(self) -> list[Track]:
+        """Tracks not yet removed (including those held by a gripper)."""
+        return [t for t in self.tracks.values() if t.state in (*ACTIVE, TrackState.GRASPED)]
+
+    def covered(self, track: Track) -> bool:
+        """Another active track lies on top of this one (screws on cables, cables on the module)."""
+        for o in self.active():
+            if o.id != track.id and o.top_z > track.top_z + 0.002 and footprint_overlap(o, track) > 0.02:
+                return True
+        return False
+
+    # ---------------------------------------------------------------- updates
+    def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None) -> list[Track]:
+        """Fuse one camera's detections. ``tools``: tool-tip positions of all robots (proprioception) so
+        objects being carried are not mistaken for new ones. ``view_check(track) -> bool`` says whether the
+        camera should have seen a track (in view, not occluded); unseen ones accumulate misses."""
+        touched: list[Track] = []
+        seen_ids: set[int] = set()
+        for d in detections:
+            g = d.grasp_point
+            if np.any(g < self.ws_min) or np.any(g > self.ws_max):
+                continue  # in a bin, in the air, outside the pack
+            if any(np.linalg.norm(g - tp) < 0.12 for tp in tools):
+                continue  # at a gripper: being picked or carried
+            tr = self._associate(d)
+            if tr is None:
+                tr = Track(
+                    id=self._next,
+                    object_class=d.object_class,
+                    grasp_point=d.grasp_point.copy(),
+                    footprint=d.footprint,
+                    top_z=d.top_z,
+                    confidence=d.score,
+                    first_seen=t,
+                    last_seen=t,
+                    partial=d.partial,
+                    cameras={d.camera},
+                )
+                self.tracks[tr.id] = tr
+                self._next += 1
+            else:
+                if tr.state == TrackState.DETECTED and (not d.partial or tr.partial):
+                    # complete views replace partial ones; complete views are averaged
+                    n = tr.observations
+                    if tr.partial and not d.partial:
+                        n = 0
+                    w = 1.0 / (n + 1)
+                    tr.grasp_point = (1 - w) * tr.grasp_point + w * d.grasp_point
+                    tr.top_z = (1 - w) * tr.top_z + w * d.top_z
+                    tr.footprint = d.footprint if n == 0 else tr.footprint
+                    tr.partial = d.partial
+                tr.observations += 1
+                tr.last_seen = t
+                tr.confidence = max(tr.confidence, d.score)
+                tr.cameras.add(d.camera)
+                tr.misses = 0
+            seen_ids.add(tr.id)
+            touched.append(tr)
+        if view_check is not None:
+            for tr in list(self.tracks.values()):
+                if tr.state == TrackState.DETECTED and tr.id not in seen_ids and view_check(tr):
+                    tr.misses += 1
+                    if tr.misses >= 2:
+                        tr.state = TrackState.LOST
+        self.version += 1
+        return touched
+
+    def _associate(self, d: Detection) -> Track | None:
+        best, best_score = None, 0.0
+        probe = Track(0, d.object_class, d.grasp_point, d.footprint, d.top_z, 0, 0, 0)
+        for tr in self.active():
+            if tr.object_class != d.object_class or abs(tr.top_z - d.top_z) > 0.006:
+                continue
+            ov = footprint_overlap(tr, probe)
+            if ov > 0.3 and ov > best_score:
+                best, best_score = tr, ov
+        return best
+
+    def set_state(self, track_id: int, state: TrackState, owner: str | None = None) -> None:
+        tr = self.tracks[track_id]
+        tr.state = state
+        tr.owner = owner
+        self.version += 1

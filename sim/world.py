@@ -1,0 +1,275 @@
+"""The simulated cell: a PyBullet world with UR10 arms, a parametric pack, a tray and bins.
+
+Why kinematic arms: industrial arms are position controlled; setting joint positions each physics step
+from the committed trajectories keeps execution exact and deterministic. Objects are dynamic bodies (they
+rest, stack, are carried by a fixed constraint and fall into bins). Ground truth (``object_pose``) is for
+metrics and the explicit oracle perception mode only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pybullet as p
+
+from bt_disasm.config import CellConfig, ObjectSpec, PackConfig
+from bt_disasm.resources import asset_path
+
+from .controller import MotionController
+from .kinematics import ArmKinematics, quat_from_matrix, rot_z
+from .urdf import JOINT_NAMES
+
+URDF = "urdf/ur10_vg10.urdf"
+TABLE_COLOR = (0.55, 0.5, 0.45, 1.0)
+FIXTURE_COLOR = (0.35, 0.38, 0.42, 1.0)
+BIN_COLOR = (0.3, 0.6, 0.35, 1.0)
+
+
+@dataclass(frozen=True)
+class Box:
+    """A static box (table, tray wall, bin wall) in world coordinates; kept so the planner and the
+    recorder can rebuild the same fixtures without PyBullet."""
+
+    name: str
+    center: tuple[float, float, float]
+    size: tuple[float, float, float]
+    color: tuple[float, float, float, float] = FIXTURE_COLOR
+
+
+def fixture_boxes(cell: CellConfig, pack: PackConfig) -> list[Box]:
+    """Table, tray (floor + four walls) and bins (floor + four walls) as boxes."""
+    boxes: list[Box] = []
+    tx, ty, tz = cell.table_size
+    boxes.append(Box("table", (0.0, 0.0, -tz / 2), (tx, ty, tz), TABLE_COLOR))
+    ox, oy, oz = pack.origin
+    sx, sy, sz = pack.tray.outer
+    w, f = pack.tray.wall, pack.tray.floor
+    boxes.append(Box("tray_floor", (ox, oy, oz + f / 2), (sx, sy, f)))
+    boxes += _walls("tray", (ox, oy), (sx - 2 * w, sy - 2 * w), oz, sz, w, FIXTURE_COLOR)
+    for b in cell.bins:
+        bx, by = b.center
+        ix, iy, h = b.size
+        boxes.append(Box(f"{b.name}_floor", (bx, by, 0.005), (ix + 0.02, iy + 0.02, 0.01), BIN_COLOR))
+        boxes += _walls(b.name, (bx, by), (ix, iy), 0.0, h, 0.01, BIN_COLOR)
+    return boxes
+
+
+def _walls(name, center, inner, z0, height, w, color) -> list[Box]:
+    cx, cy = center
+    ix, iy = inner
+    zc = z0 + height / 2
+    return [
+        Box(f"{name}_wall_xp", (cx + ix / 2 + w / 2, cy, zc), (w, iy + 2 * w, height), color),
+        Box(f"{name}_wall_xn", (cx - ix / 2 - w / 2, cy, zc), (w, iy + 2 * w, height), color),
+        Box(f"{name}_wall_yp", (cx, cy + iy / 2 + w / 2, zc), (ix, w, height), color),
+        Box(f"{name}_wall_yn", (cx, cy - iy / 2 - w / 2, zc), (ix, w, height), color),
+    ]
+
+
+def create_static_boxes(client: int, boxes: list[Box]) -> int:
+    """One static multi-link body holding all boxes (one body keeps collision queries cheap)."""
+    body = -1
+    col, vis, pos = [], [], []
+    for b in boxes:
+        half = [s / 2 for s in b.size]
+        col.append(p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client))
+        vis.append(p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=b.color, physicsClientId=client))
+        pos.append(b.center)
+    n = len(boxes)
+    body = p.createMultiBody(
+        baseMass=0,
+        baseCollisionShapeIndex=col[0],
+        baseVisualShapeIndex=vis[0],
+        basePosition=pos[0],
+        linkMasses=[0] * (n - 1),
+        linkCollisionShapeIndices=col[1:],
+        linkVisualShapeIndices=vis[1:],
+        linkPositions=[np.subtract(x, pos[0]).tolist() for x in pos[1:]],
+        linkOrientations=[[0, 0, 0, 1]] * (n - 1),
+        linkInertialFramePositions=[[0, 0, 0]] * (n - 1),
+        linkInertialFrameOrientations=[[0, 0, 0, 1]] * (n - 1),
+        linkParentIndices=[0] * (n - 1),
+        linkJointTypes=[p.JOINT_FIXED] * (n - 1),
+        linkJointAxis=[[0, 0, 1]] * (n - 1),
+        physicsClientId=client,
+    )
+    return body
+
+
+def create_object_body(client: int, spec: ObjectSpec, xyz, mass: float | None = None) -> int:
+    if spec.shape == "box":
+        half = [s / 2 for s in spec.size]
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=spec.color, physicsClientId=client)
+    else:
+        r, h = spec.size
+        col = p.createCollisionShape(p.GEOM_CYLINDER, radius=r, height=h, physicsClientId=client)
+        vis = p.createVisualShape(p.GEOM_CYLINDER, radius=r, length=h, rgbaColor=spec.color, physicsClientId=client)
+    q = quat_from_matrix(rot_z(spec.yaw))
+    return p.createMultiBody(
+        baseMass=spec.mass if mass is None else mass,
+        baseCollisionShapeIndex=col,
+        baseVisualShapeIndex=vis,
+        basePosition=list(xyz),
+        baseOrientation=q.tolist(),
+        physicsClientId=client,
+    )
+
+
+def load_arm(client: int, xyz, yaw: float, self_collision: bool = False) -> tuple[int, dict[str, int]]:
+    """Load the UR10 URDF; returns the body and a link-name -> link-index map (base_link = -1)."""
+    flags = p.URDF_USE_SELF_COLLISION if self_collision else 0
+    body = p.loadURDF(
+        str(asset_path(URDF)),
+        basePosition=list(xyz),
+        baseOrientation=quat_from_matrix(rot_z(yaw)).tolist(),
+        useFixedBase=True,
+        flags=flags,
+        physicsClientId=client,
+    )
+    links = {"base_link": -1}
+    for j in range(p.getNumJoints(body, physicsClientId=client)):
+        info = p.getJointInfo(body, j, physicsClientId=client)
+        links[info[12].decode()] = j
+    for j, name in enumerate(JOINT_NAMES):
+        assert p.getJointInfo(body, j, physicsClientId=client)[1].decode() == name
+    return body, links
+
+
+@dataclass
+class SimRobot:
+    """One arm in the simulated world."""
+
+    name: str
+    body: int
+    links: dict[str, int]
+    kin: ArmKinematics
+    controller: MotionController
+    home_q: np.ndarray
+    q: np.ndarray = field(default_factory=lambda: np.zeros(6))
+
+    @property
+    def link_names(self) -> list[str]:
+        return list(self.links)
+
+
+@dataclass
+class SimObject:
+    spec: ObjectSpec
+    body: int
+    holds_constraint: int | None = None  # fixed to the tray while fastened
+    removed: bool = False
+
+
+class World:
+    """The PyBullet world of record. ``step`` advances sim time; robots follow their controllers."""
+
+    def __init__(self, cell: CellConfig, pack: PackConfig, gui: bool = False):
+        self.cell, self.pack = cell, pack
+        self.client = p.connect(p.GUI if gui else p.DIRECT)
+        c = self.client
+        p.setGravity(0, 0, -9.81, physicsClientId=c)
+        p.setPhysicsEngineParameter(fixedTimeStep=1.0 / cell.physics_hz, numSolverIterations=50, physicsClientId=c)
+        self.physics_dt = 1.0 / cell.physics_hz
+        self.time = 0.0
+        self.steps = 0
+        self.fixtures = fixture_boxes(cell, pack)
+        self.static_body = create_static_boxes(c, self.fixtures)
+        self.robots: dict[str, SimRobot] = {}
+        for rc in cell.robots:
+            body, links = load_arm(c, rc.base_xyz, rc.base_yaw)
+            for li in links.values():  # kinematic: position-controlled arms are not pushed by objects
+                p.changeDynamics(body, li, mass=0.0, physicsClientId=c)
+            home = np.asarray(rc.home_q, dtype=float)
+            robot = SimRobot(rc.name, body, links, ArmKinematics.at(rc.base_xyz, rc.base_yaw), MotionController(home), home)
+            self._set_q(robot, home)
+            self.robots[rc.name] = robot
+        self.objects: dict[str, SimObject] = {}
+        for spec in pack.objects:
+            body = create_object_body(c, spec, pack.world_xyz(spec))
+            p.changeDynamics(
+                body, -1, lateralFriction=0.9, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=c
+            )
+            self.objects[spec.name] = SimObject(spec, body)
+        self.body_to_object = {o.body: n for n, o in self.objects.items()}
+        self.body_to_robot = {r.body: n for n, r in self.robots.items()}
+        # fasteners: an object held by others is fixed to the world until every holder is picked up
+        self._holders: dict[str, list[str]] = {}
+        for spec in pack.objects:
+            for held in spec.holds:
+                self._holders.setdefault(held, []).append(spec.name)
+        for held in self._holders:
+            o = self.objects[held]
+            pos, orn = p.getBasePositionAndOrientation(o.body, physicsClientId=c)
+            o.holds_constraint = p.createConstraint(
+                o.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], pos, childFrameOrientation=orn, physicsClientId=c
+            )
+        self.attached: dict[str, tuple[str, int]] = {}  # robot -> (object, constraint)
+        for _ in range(int(0.5 * cell.physics_hz)):  # let the stack settle before time zero
+            p.stepSimulation(physicsClientId=c)
+
+    # ------------------------------------------------------------------ robots
+    def _set_q(self, robot: SimRobot, q) -> None:
+        for j in range(6):
+            p.resetJointState(robot.body, j, float(q[j]), physicsClientId=self.client)
+        robot.q = np.array(q, dtype=float)
+
+    def link_poses(self, robot: str) -> tuple[np.ndarray, np.ndarray]:
+        """World positions (L,3) and quaternions xyzw (L,4) of every link, in ``links`` order."""
+        r = self.robots[robot]
+        c = self.client
+        pos = np.zeros((len(r.links), 3))
+        quat = np.zeros((len(r.links), 4))
+        bp, bq = p.getBasePositionAndOrientation(r.body, physicsClientId=c)
+        pos[0], quat[0] = bp, bq
+        states = p.getLinkStates(r.body, list(range(len(r.links) - 1)), computeForwardKinematics=True, physicsClientId=c)
+        for i, s in enumerate(states, start=1):
+            pos[i], quat[i] = s[4], s[5]
+        return pos, quat
+
+    def link_pose(self, robot: str, link: str) -> tuple[np.ndarray, np.ndarray]:
+        r = self.robots[robot]
+        s = p.getLinkState(r.body, r.links[link], computeForwardKinematics=True, physicsClientId=self.client)
+        return np.array(s[4]), np.array(s[5])
+
+    # ------------------------------------------------------------------ objects (ground truth)
+    def object_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        pos, orn = p.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
+        return np.array(pos), np.array(orn)
+
+    def release_fasteners(self) -> None:
+        for held, holders in self._holders.items():
+            o = self.objects[held]
+            if o.holds_constraint is None:
+                continue
+            if all(self.is_grasped_or_removed(h) for h in holders):
+                p.removeConstraint(o.holds_constraint, physicsClientId=self.client)
+                o.holds_constraint = None
+
+    def is_grasped_or_removed(self, name: str) -> bool:
+        return self.objects[name].removed or any(obj == name for obj, _ in self.attached.values())
+
+    # ------------------------------------------------------------------ time
+    def step(self, dt: float) -> None:
+        """Advance sim time by ``dt`` (a whole number of physics steps): robots follow their trajectories."""
+        n = max(1, int(round(dt / self.physics_dt)))
+        c = self.client
+        for _ in range(n):
+            t = self.time + self.physics_dt
+            for r in self.robots.values():
+                q = r.controller.q_at(t)
+                if not np.array_equal(q, r.q):
+                    self._set_q(r, q)
+            p.stepSimulation(physicsClientId=c)
+            self.time = t
+            self.steps += 1
+            if self.on_physics_step is not None:
+                self.on_physics_step(self)
+
+    on_physics_step = None  # set by the executor's safety monitor
+
+    def close(self) -> None:
+        if p.isConnected(self.client):
+            p.disconnect(self.client)

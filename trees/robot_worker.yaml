@@ -1,0 +1,49 @@
+# One robot's work loop (instantiated once per robot by PerRobot, in the robot's blackboard namespace).
+# Each cycle: look (the paper refreshes vision before every move), pick the best target, claim it, move
+# above it, grasp it, carry it to its bin, drop it, go home. If no target can be taken, give back any
+# claim, go home, and wait while work remains (another robot may uncover more); stop when none is left.
+trees:
+  RobotWorker:
+    _ports: {robot: "", zones: ""}
+    Inverter:
+      name: until_no_work
+      child:
+        Repeat:
+          name: cycles
+          num_success: -1
+          child:
+            Sequence:
+              name: cycle
+              memory: true
+              children:
+                - Perceive: {name: perceive, robot: "{robot}"}
+                - Selector:
+                    name: work_or_wait
+                    memory: true
+                    children:
+                      - Sequence:
+                          name: pick_and_place
+                          memory: true
+                          children:
+                            - RankTargets: {name: rank, robot: "{robot}", target: "{target}"}
+                            - ReserveZone: {name: reserve, robot: "{robot}", target: "{target}", zones: "{zones}"}
+                            - PlanMove: {name: to_pregrasp, robot: "{robot}", goal: pregrasp, target: "{target}"}
+                            - VacuumGrasp: {name: grasp, robot: "{robot}", target: "{target}"}
+                            - Retry:
+                                name: retry_to_bin
+                                num_failures: 3
+                                child:
+                                  PlanMove: {name: to_bin, robot: "{robot}", goal: drop, target: "{target}"}
+                            - Drop: {name: drop, robot: "{robot}", target: "{target}"}
+                            - PlanMove: {name: to_home, robot: "{robot}", goal: home}
+                      - Sequence:
+                          name: recover_or_wait
+                          memory: true
+                          children:
+                            - ReleaseReservations: {name: release, robot: "{robot}"}
+                            - FailureIsSuccess:
+                                name: try_home
+                                child:
+                                  PlanMove: {name: back_home, robot: "{robot}", goal: home}
+                            - WorkRemains: {name: work_remains, robot: "{robot}"}
+                            - WaitSim: {name: wait, seconds: 0.5}
