@@ -12,10 +12,10 @@ from .perceive import Perceive
 from .plan_move import PlanMove
 from .rank_targets import RankTargets
 from .reserve_zone import ReserveZone
-from .utility import ReleaseReservations, WaitSim, WorkRemains
+from .utility import Holding, ReleaseReservations, WaitSim, WorkRemains
 from .vacuum_grasp import VacuumGrasp
 
-BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains)
+BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding)
 
 
 def registry() -> dict[str, type]:

@@ -9,11 +9,22 @@ import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
-from bt_disasm.planning.errors import MotionError
+from bt_disasm.planning.errors import ConflictError, MotionError
+from bt_disasm.worldmodel import footprint_overlap
 
 from .base import ROBOT_PORT, DisasmBehaviour
 
 GOALS = ("pregrasp", "drop", "home")
+RETRY_S = 0.3  # after a conflict with where another robot will rest, look again this much later
+RETRY_FOR_S = 20.0
+
+
+def stack_bodies(sv, track) -> frozenset[int]:
+    """Planning-scene bodies of the target and what lies under it (touched on the vertical moves)."""
+    sv.motion.sync()
+    scene = sv.motion.scene
+    ids = [t.id for t in sv.model.active() if t.id == track.id or footprint_overlap(t, track) > 0.2]
+    return frozenset(scene.track_bodies[i] for i in ids if i in scene.track_bodies)
 
 
 class PlanMove(DisasmBehaviour):
@@ -28,8 +39,19 @@ class PlanMove(DisasmBehaviour):
     def initialise(self) -> None:
         self._segment = None
         self._error: str | None = None
+        self._planned = False
+        self._retry_at = self.now
+        self._give_up_at = self.now + RETRY_FOR_S
+
+    def _try_plan(self) -> None:
         try:
             self._segment = self._plan()
+            self._planned = True
+        except ConflictError as e:
+            if self.now >= self._give_up_at:
+                self._error = str(e)
+            self._retry_at = self.now + RETRY_S
+            self.feedback_message = f"waiting: {e}"
         except (MotionError, KeyError) as e:
             self._error = str(e)
 
@@ -42,7 +64,14 @@ class PlanMove(DisasmBehaviour):
         tr = sv.model.tracks[self.get_input("target")]
         if goal == "pregrasp":
             point = tr.grasp_point + np.array([0.0, 0.0, sv.cell.approach_height_m])
-            return motion.ik_goal(robot, motion.tool_poses_down(robot, point, tr.footprint[4]), q_ref)
+            ignore = stack_bodies(sv, tr)
+
+            def approach_clear(q, T) -> bool:  # the descent below this pose must be free too
+                Tg = T.copy()
+                Tg[2, 3] = tr.grasp_point[2] + 0.002
+                return motion.pose_reachable(robot, Tg, q, ignore)
+
+            return motion.ik_goal(robot, motion.tool_poses_down(robot, point, tr.footprint[4]), q_ref, accept=approach_clear)
         if goal == "drop":
             b = sv.cell.bin_for(robot, tr.object_class)
             point = np.array([b.center[0], b.center[1], sv.cell.drop_height_m])
@@ -69,8 +98,12 @@ class PlanMove(DisasmBehaviour):
         return motion.commit(robot, traj, goal)
 
     def update(self) -> py_trees.common.Status:
+        if not self._planned and self._error is None and self.now >= self._retry_at:
+            self._try_plan()
         if self._error is not None:
             return self.fail(self._error)
+        if not self._planned:
+            return py_trees.common.Status.RUNNING
         if self._segment is None or self.now >= self._segment.end:
             if self.get_input("goal") == "home":
                 rec = self.sv.current.get(self.robot)

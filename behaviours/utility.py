@@ -55,3 +55,14 @@ class WorkRemains(DisasmBehaviour):
         if any(r.controller.busy_until > now for n, r in sv.world.robots.items() if n != self.robot):
             return py_trees.common.Status.SUCCESS
         return py_trees.common.Status.FAILURE
+
+
+class Holding(DisasmBehaviour):
+    """SUCCESS while this robot's gripper holds an object (so a failed cycle can still put it in a bin)."""
+
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        held = self.sv.grippers[self.robot].held is not None
+        return py_trees.common.Status.SUCCESS if held else py_trees.common.Status.FAILURE

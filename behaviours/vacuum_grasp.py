@@ -8,11 +8,13 @@ import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
-from bt_disasm.planning.errors import MotionError
+from bt_disasm.planning.errors import ConflictError, MotionError
+from bt_disasm.planning.scene import HELD_DEPTH_M
 from bt_disasm.sim.kinematics import pose_matrix
-from bt_disasm.worldmodel import TrackState, footprint_overlap
+from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
+from .plan_move import RETRY_FOR_S, RETRY_S, stack_bodies
 
 HOVER_M = 0.002  # stop this far above the perceived surface: the cup seals without pressing
 
@@ -29,30 +31,52 @@ class VacuumGrasp(DisasmBehaviour):
         self._phase = "descend"
         self._segment = None
         self._error = None
+        self._pending = None
+        self._retry_at = self.now
         sv, robot = self.sv, self.robot
         self._track = sv.model.tracks.get(self.get_input("target"))
         if self._track is None:
             self._error = "unknown target"
             return
         # the target and what lies under it may be touched by the cup / held object on the vertical moves
-        under = [t.id for t in sv.model.active() if t.id == self._track.id or footprint_overlap(t, self._track) > 0.2]
-        sv.motion.sync()
-        self._ignore = frozenset(sv.motion.scene.track_bodies[i] for i in under if i in sv.motion.scene.track_bodies)
+        self._ignore = stack_bodies(sv, self._track)
         T = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         goal = pose_matrix(self._track.grasp_point + np.array([0, 0, HOVER_M]), T[:3, :3])
         self._start(lambda: sv.motion.cartesian(robot, [goal], self._ignore, "approach"), "approach")
 
-    def _start(self, make, label: str) -> None:
+    def _start(self, make, label: str, optional: bool = False) -> None:
+        """Plan and commit a Cartesian segment; wait (RUNNING) while it conflicts with where others rest."""
+        self._pending = (make, label, optional)
+        self._give_up_at = self.now + RETRY_FOR_S
+        self._try()
+
+    def _try(self) -> None:
+        make, label, optional = self._pending
         try:
             self._segment = self.sv.motion.commit(self.robot, make(), label)
+            self._pending = None
+        except ConflictError as e:
+            self._segment = None
+            self._retry_at = self.now + RETRY_S
+            if self.now >= self._give_up_at:
+                self._pending = None
+                if not optional:
+                    self._error = str(e)
         except MotionError as e:
-            self._error = str(e)
+            self._segment = None
+            self._pending = None
+            if optional:
+                self.sv.log("INFO", f"{self.robot}: skipping {label}: {e}")
+            else:
+                self._error = str(e)
 
     def update(self) -> py_trees.common.Status:
+        if self._pending is not None and self._error is None and self.now >= self._retry_at:
+            self._try()
         if self._error is not None:
             return self.fail(self._error)
         sv, robot = self.sv, self.robot
-        if self._segment is not None and self.now < self._segment.end:
+        if self._pending is not None or (self._segment is not None and self.now < self._segment.end):
             return py_trees.common.Status.RUNNING
         if self._phase == "descend":
             gripper = sv.grippers[robot]
@@ -71,17 +95,19 @@ class VacuumGrasp(DisasmBehaviour):
             kin = sv.motion.scene.arms[robot].kin
             T = kin.tool_pose(q)
             up = T.copy()
-            up[2, 3] += sv.cell.lift_height_m
+            # high enough that the held object (assumed HELD_DEPTH_M deep) clears the tray walls when it turns
+            up[2, 3] = max(T[2, 3] + sv.cell.lift_height_m, sv.pack.tray_top_z + HELD_DEPTH_M + 0.05)
             twist = up.copy()
             a = math.radians(self.get_input("twist_deg"))
             Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
             twist[:3, :3] = up[:3, :3] @ Rz
-            ignore = frozenset(sv.motion.scene.track_bodies.values()) & self._ignore_under(tr)
+            self._twist = twist
             self._phase = "lift"
-            self._start(lambda: sv.motion.cartesian(robot, [up, twist], ignore, "lift+twist"), "lift")
+            # straight up out of its resting place: the held object cannot hit what it rested on
+            self._start(lambda: sv.motion.cartesian(robot, [up], frozenset(), "lift", check_held=False), "lift")
+            return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
+        if self._phase == "lift":
+            self._phase = "twist"
+            self._start(lambda: sv.motion.cartesian(robot, [self._twist], frozenset(), "twist"), "twist", optional=True)
             return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
         return py_trees.common.Status.SUCCESS
-
-    def _ignore_under(self, tr) -> frozenset[int]:
-        scene = self.sv.motion.scene
-        return frozenset(scene.track_bodies[t.id] for t in self.sv.model.active() if t.id in scene.track_bodies and footprint_overlap(t, tr) > 0.2)

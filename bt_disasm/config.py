@@ -144,6 +144,10 @@ class PackConfig:
     objects: tuple[ObjectSpec, ...]
     zones: tuple[ZoneConfig, ...] = field(default_factory=tuple)
 
+    @property
+    def tray_top_z(self) -> float:
+        return self.origin[2] + self.tray.outer[2]
+
     def world_xyz(self, obj: ObjectSpec) -> tuple[float, float, float]:
         return tuple(o + x for o, x in zip(self.origin, obj.xyz))  # type: ignore[return-value]
 

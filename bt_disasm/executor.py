@@ -89,8 +89,12 @@ class Episode:
             floor_z=oz + self.pack.tray.floor,
         )
         planner = opts.planner or self.cell.planner
+        # asymptotically optimal planners use their whole budget: bound them by validity checks, not wall
+        # time, so the same seed gives the same plan on any machine
+        ao = planner in ("RRTstar", "BITstar", "InformedRRTstar", "SORRTstar", "PRMstar", "AORRTC", "FMT", "BFMT")
+        popts = PlannerOptions(planner=planner, time_limit_s=5.0 if ao else 1.0, max_validity_checks=3000 if ao else None)
         mopts = MotionOptions(
-            planner=PlannerOptions(planner=planner),
+            planner=popts,
             velocity_scaling=opts.velocity_scaling or self.cell.velocity_scaling,
             acceleration_scaling=opts.acceleration_scaling or self.cell.acceleration_scaling,
             acceleration_rad_s2=self.cell.acceleration_rad_s2,

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import pybullet as p
 
 PENETRATION_M = 0.001
-SEPARATION_CAP_M = 0.5  # separations above this are reported as this (closest-point queries are bounded)
+SEPARATION_CAP_M = 0.3  # separations above this are reported as this (closest-point queries are bounded)
 
 
 @dataclass
@@ -33,6 +33,14 @@ class SafetyMonitor:
     collisions: list[CollisionEvent] = field(default_factory=list)
     below_safety_steps: int = 0
     _active: set[tuple[str, str]] = field(default_factory=set)
+    _link_cache: dict[int, list[int]] = field(default_factory=dict)
+
+    def _links(self, world, robot) -> list[int]:
+        links = self._link_cache.get(robot.body)
+        if links is None:
+            links = [li for li in robot.links.values() if p.getCollisionShapeData(robot.body, li, physicsClientId=world.client)]
+            self._link_cache[robot.body] = links
+        return links
 
     def __call__(self, world) -> None:
         c = world.client
@@ -52,26 +60,30 @@ class SafetyMonitor:
         now: set[tuple[str, str]] = set()
         for r in robots:
             held = world.attached.get(r.name, (None, None))[0]
-            for pt in p.getContactPoints(bodyA=r.body, physicsClientId=c):
-                if pt[8] > -PENETRATION_M:
-                    continue
-                other = pt[2]
-                if other == world.static_body:
-                    if pt[3] == -1:
-                        continue  # the base is bolted to the table
-                    name = "fixture"
-                elif other in world.body_to_robot:
-                    name = world.body_to_robot[other]
-                elif other in world.body_to_object:
-                    name = world.body_to_object[other]
-                    if name == held:
+            held_body = world.objects[held].body if held else None
+            # arms and resting objects are static bodies, between which Bullet makes no contacts: ask for
+            # closest points on every pair whose bounding boxes overlap
+            for link in self._links(world, r):
+                lo, hi = p.getAABB(r.body, link, physicsClientId=c)
+                for other, olink in p.getOverlappingObjects(lo, hi, physicsClientId=c) or ():
+                    if other == r.body or other == held_body:
                         continue
-                else:
-                    name = f"body{other}"
-                if other == r.body:
-                    continue
-                key = tuple(sorted((r.name, name)))
-                now.add(key)
-                if key not in self._active:
-                    self.collisions.append(CollisionEvent(world.time, key[0], key[1], -pt[8]))
+                    if other == world.static_body and link == -1:
+                        continue  # the base is bolted to the table
+                    pts = p.getClosestPoints(r.body, other, 0.0, linkIndexA=link, linkIndexB=olink, physicsClientId=c)
+                    depth = -min((pt[8] for pt in pts), default=0.0)
+                    if depth < PENETRATION_M:
+                        continue
+                    if other == world.static_body:
+                        name = "fixture"
+                    elif other in world.body_to_robot:
+                        name = world.body_to_robot[other]
+                    elif other in world.body_to_object:
+                        name = world.body_to_object[other]
+                    else:
+                        name = f"body{other}"
+                    key = tuple(sorted((r.name, name)))
+                    now.add(key)
+                    if key not in self._active:
+                        self.collisions.append(CollisionEvent(world.time, key[0], key[1], depth))
         self._active = now

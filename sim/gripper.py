@@ -43,8 +43,9 @@ class VacuumGripper:
     def attach(self, name: str) -> bool:
         """Attach ``name`` if the cup senses it. The object's current pose relative to the tool is kept."""
         w = self.world
-        if self.held is not None or self.sense() != name:
+        if self.held is not None or self.sense() != name or w.is_fastened(name):
             return False
+        w.wake(name)
         tool_pos, tool_q = w.link_pose(self.robot, "tool_link")
         obj_pos, obj_q = w.object_pose(name)
         Rt = matrix_from_quat(tool_q)
@@ -63,9 +64,7 @@ class VacuumGripper:
             physicsClientId=w.client,
         )
         p.changeConstraint(cid, maxForce=2000, physicsClientId=w.client)
-        p.changeDynamics(w.objects[name].body, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=w.client)
         w.attached[self.robot] = (name, cid)
-        w.release_fasteners()
         return True
 
     def release(self) -> str | None:

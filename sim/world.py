@@ -1,9 +1,11 @@
 """The simulated cell: a PyBullet world with UR10 arms, a parametric pack, a tray and bins.
 
 Why kinematic arms: industrial arms are position controlled; setting joint positions each physics step
-from the committed trajectories keeps execution exact and deterministic. Objects are dynamic bodies (they
-rest, stack, are carried by a fixed constraint and fall into bins). Ground truth (``object_pose``) is for
-metrics and the explicit oracle perception mode only.
+from the committed trajectories keeps execution exact and deterministic. Objects at rest are frozen
+(static) and become dynamic bodies while they are carried by a fixed constraint and while they fall into a
+bin, then freeze again once settled: a resting pack costs nothing to simulate and cannot drift. Fasteners
+(screws holding cables) keep an object from being picked until every holder is gone. Ground truth
+(``object_pose``) is for metrics and the explicit oracle perception mode only.
 """
 
 from __future__ import annotations
@@ -159,8 +161,9 @@ class SimRobot:
 class SimObject:
     spec: ObjectSpec
     body: int
-    holds_constraint: int | None = None  # fixed to the tray while fastened
     removed: bool = False
+    dynamic: bool = False
+    still_steps: int = 0  # consecutive physics steps at rest while dynamic and free
 
 
 class World:
@@ -188,10 +191,8 @@ class World:
             self.robots[rc.name] = robot
         self.objects: dict[str, SimObject] = {}
         for spec in pack.objects:
-            body = create_object_body(c, spec, pack.world_xyz(spec))
-            p.changeDynamics(
-                body, -1, lateralFriction=0.9, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=c
-            )
+            body = create_object_body(c, spec, pack.world_xyz(spec), mass=0.0)
+            p.changeDynamics(body, -1, lateralFriction=0.9, physicsClientId=c)
             self.objects[spec.name] = SimObject(spec, body)
         self.body_to_object = {o.body: n for n, o in self.objects.items()}
         self.body_to_robot = {r.body: n for n, r in self.robots.items()}
@@ -200,15 +201,7 @@ class World:
         for spec in pack.objects:
             for held in spec.holds:
                 self._holders.setdefault(held, []).append(spec.name)
-        for held in self._holders:
-            o = self.objects[held]
-            pos, orn = p.getBasePositionAndOrientation(o.body, physicsClientId=c)
-            o.holds_constraint = p.createConstraint(
-                o.body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], pos, childFrameOrientation=orn, physicsClientId=c
-            )
         self.attached: dict[str, tuple[str, int]] = {}  # robot -> (object, constraint)
-        for _ in range(int(0.5 * cell.physics_hz)):  # let the stack settle before time zero
-            p.stepSimulation(physicsClientId=c)
 
     # ------------------------------------------------------------------ robots
     def _set_q(self, robot: SimRobot, q) -> None:
@@ -239,17 +232,36 @@ class World:
         pos, orn = p.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
         return np.array(pos), np.array(orn)
 
-    def release_fasteners(self) -> None:
-        for held, holders in self._holders.items():
-            o = self.objects[held]
-            if o.holds_constraint is None:
-                continue
-            if all(self.is_grasped_or_removed(h) for h in holders):
-                p.removeConstraint(o.holds_constraint, physicsClientId=self.client)
-                o.holds_constraint = None
+    def is_fastened(self, name: str) -> bool:
+        """Still held down by a fastener that has not been picked up."""
+        return any(not self.is_grasped_or_removed(h) for h in self._holders.get(name, ()))
 
     def is_grasped_or_removed(self, name: str) -> bool:
         return self.objects[name].removed or any(obj == name for obj, _ in self.attached.values())
+
+    def wake(self, name: str) -> None:
+        """Make an object a dynamic body (it is being picked up)."""
+        o = self.objects[name]
+        if not o.dynamic:
+            p.changeDynamics(o.body, -1, mass=o.spec.mass, physicsClientId=self.client)
+            o.dynamic, o.still_steps = True, 0
+
+    def freeze(self, name: str) -> None:
+        o = self.objects[name]
+        if o.dynamic:
+            p.changeDynamics(o.body, -1, mass=0.0, physicsClientId=self.client)
+            p.resetBaseVelocity(o.body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+            o.dynamic = False
+
+    def _settle(self) -> None:
+        held = {obj for obj, _ in self.attached.values()}
+        for name, o in self.objects.items():
+            if not o.dynamic or name in held:
+                continue
+            v, w = p.getBaseVelocity(o.body, physicsClientId=self.client)
+            o.still_steps = o.still_steps + 1 if max(map(abs, v + w)) < 0.01 else 0
+            if o.still_steps >= int(0.25 * self.cell.physics_hz):
+                self.freeze(name)
 
     # ------------------------------------------------------------------ time
     def step(self, dt: float) -> None:
@@ -265,6 +277,7 @@ class World:
             p.stepSimulation(physicsClientId=c)
             self.time = t
             self.steps += 1
+            self._settle()
             if self.on_physics_step is not None:
                 self.on_physics_step(self)
 

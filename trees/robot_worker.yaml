@@ -1,7 +1,8 @@
 # One robot's work loop (instantiated once per robot by PerRobot, in the robot's blackboard namespace).
 # Each cycle: look (the paper refreshes vision before every move), pick the best target, claim it, move
 # above it, grasp it, carry it to its bin, drop it, go home. If no target can be taken, give back any
-# claim, go home, and wait while work remains (another robot may uncover more); stop when none is left.
+# claim (putting away anything still held), go home, and wait while work remains (another robot may
+# uncover more); stop when none is left.
 trees:
   RobotWorker:
     _ports: {robot: "", zones: ""}
@@ -40,6 +41,20 @@ trees:
                           name: recover_or_wait
                           memory: true
                           children:
+                            - FailureIsSuccess:
+                                name: put_away_held
+                                child:
+                                  Sequence:
+                                    name: dispose
+                                    memory: true
+                                    children:
+                                      - Holding: {name: holding, robot: "{robot}"}
+                                      - Retry:
+                                          name: retry_dispose_move
+                                          num_failures: 3
+                                          child:
+                                            PlanMove: {name: dispose_to_bin, robot: "{robot}", goal: drop, target: "{target}"}
+                                      - Drop: {name: dispose_drop, robot: "{robot}", target: "{target}"}
                             - ReleaseReservations: {name: release, robot: "{robot}"}
                             - FailureIsSuccess:
                                 name: try_home

@@ -19,7 +19,7 @@ from bt_disasm.sim.controller import Segment
 from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
 from bt_disasm.sim.urdf import JOINT_VMAX
 
-from .errors import MotionError
+from .errors import ConflictError, MotionError
 from .ompl_planner import PlannerOptions, plan_joint_path
 from .scene import PlanningScene
 from .trajectory import Trajectory, time_parameterize
@@ -137,17 +137,28 @@ class MotionService:
         """Mirror the world model's active tracks into the planning scene before a query."""
         self.scene.sync_tracks(self.world_model, exclude)
 
-    def ik_goal(self, robot: str, poses: list[np.ndarray], q_ref, ignore: frozenset[int] = frozenset()) -> np.ndarray:
+    def ik_goal(self, robot: str, poses: list[np.ndarray], q_ref, ignore: frozenset[int] = frozenset(), accept=None) -> np.ndarray:
+        """The collision-free IK solution closest to ``q_ref`` (weighted towards the big joints) over all
+        ``poses``; ``accept(q, T)`` may veto a candidate (e.g. when the approach below it is blocked)."""
         arm = self.scene.arms[robot]
         others = self.others_rest(robot)
-        cands: list[np.ndarray] = []
+        cands: list[tuple[np.ndarray, np.ndarray]] = []
         for T in poses:
-            cands += arm.kin.ik_tool_candidates(T, q_ref, arm.lower, arm.upper)
-        cands.sort(key=lambda q: float(np.sum(np.abs(q - q_ref) * np.array([2, 2, 1.5, 1, 1, 0.5]))))
-        for q in cands:
-            if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
+            cands += [(q, T) for q in arm.kin.ik_tool_candidates(T, q_ref, arm.lower, arm.upper)]
+        cands.sort(key=lambda c: float(np.sum(np.abs(c[0] - q_ref) * np.array([2, 2, 1.5, 1, 1, 0.5]))))
+        for q, T in cands:
+            if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin) and (accept is None or accept(q, T)):
                 return q
         raise MotionError(f"{robot}: no collision-free IK solution ({len(cands)} candidates)")
+
+    def pose_reachable(self, robot: str, T: np.ndarray, q_near, ignore: frozenset[int] = frozenset()) -> bool:
+        """A valid IK solution for ``T`` exists within a small joint step of ``q_near`` (same posture)."""
+        arm = self.scene.arms[robot]
+        others = self.others_rest(robot)
+        for q in arm.kin.ik_tool_candidates(T, q_near, arm.lower, arm.upper)[:1]:
+            if np.max(np.abs(q - q_near)) < 1.0 and self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
+                return True
+        return False
 
     # ------------------------------------------------------------------ planning
     def plan_to(self, robot: str, goal_q: np.ndarray, label: str) -> Trajectory:
@@ -169,9 +180,9 @@ class MotionService:
         if not res.ok:
             self.stats.failures += 1
             raise MotionError(f"{robot}: {label}: {res.message}")
-        return time_parameterize(res.path, self.opts.vmax, self.opts.amax)
+        return time_parameterize(res.path, self.opts.vmax, self.opts.amax, method="trapezoid")
 
-    def cartesian(self, robot: str, poses: list[np.ndarray], ignore: frozenset[int], label: str) -> Trajectory:
+    def cartesian(self, robot: str, poses: list[np.ndarray], ignore: frozenset[int], label: str, check_held: bool = True) -> Trajectory:
         """Straight-line tool motion through ``poses`` by IK interpolation (closest solution at each step)."""
         arm = self.scene.arms[robot]
         others = self.others_rest(robot)
@@ -193,7 +204,7 @@ class MotionService:
                 if not cands or np.max(np.abs(cands[0] - q)) > 0.35:
                     raise MotionError(f"{robot}: {label}: Cartesian path leaves the reachable set")
                 q = cands[0]
-                if not self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
+                if not self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin, check_held):
                     raise MotionError(f"{robot}: {label}: Cartesian path in collision")
                 qs.append(q)
                 tips.append(T[:3, 3])
@@ -218,7 +229,7 @@ class MotionService:
                 if conflict is None:
                     break
                 if start > horizon + traj.duration + 1.0 or delay > self.opts.max_delay_s:
-                    raise MotionError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s")
+                    raise ConflictError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s")
                 delay += self.opts.delay_step_s
             self.stats.delays_s.append(delay)
             t0 = t0 + delay

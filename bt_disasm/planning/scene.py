@@ -143,8 +143,17 @@ class PlanningScene:
             p.removeBody(h[0], physicsClientId=self.client)
 
     # ------------------------------------------------------------ queries
-    def state_valid(self, robot: str, q, others: dict[str, np.ndarray] | None = None, ignore_bodies: frozenset[int] = frozenset(), robot_margin: float = 0.0) -> bool:
-        """``robot`` at ``q`` is free of self, fixture, track and other-robot collisions."""
+    def state_valid(
+        self,
+        robot: str,
+        q,
+        others: dict[str, np.ndarray] | None = None,
+        ignore_bodies: frozenset[int] = frozenset(),
+        robot_margin: float = 0.0,
+        check_held: bool = True,
+    ) -> bool:
+        """``robot`` at ``q`` is free of self, fixture, track and other-robot collisions (and so is what it
+        holds, unless ``check_held`` is off: a vertical lift out of a resting place cannot hit what is below)."""
         self.checks += 1
         c = self.client
         arm = self.arms[robot]
@@ -153,7 +162,7 @@ class PlanningScene:
             for n, oq in others.items():
                 self.set_q(n, oq)
         p.performCollisionDetection(physicsClientId=c)
-        bodies = [arm.body] + ([self.held[robot][0]] if robot in self.held else [])
+        bodies = [arm.body] + ([self.held[robot][0]] if robot in self.held and check_held else [])
         held_body = self.held[robot][0] if robot in self.held else None
         for body in bodies:
             for pt in p.getContactPoints(bodyA=body, physicsClientId=c):

@@ -44,8 +44,8 @@ def make_blueprint(
 
     Left: a large 3D view of ``world/**`` (robots, objects, camera frusta, paths, detections); below it the
     behaviour-tree state timeline, the tree log and the event log in tabs. Right: one 2D view per camera
-    (RGB + segmentation + detections, depth in a tab) and the metrics plot. ``eye_position``/``look_target`` set the initial
-    3D camera; without them the viewer frames the scene itself.
+    (RGB + segmentation + detections, depth in a tab) and the metrics plot. ``eye_position``/``look_target``
+    set the initial 3D camera; without them the viewer frames the scene itself.
     """
     del robots  # the 3D view shows every robot under world/robots; kept for per-robot layouts
     cams = [rr.escape_entity_path_part(c) for c in cameras]

@@ -319,6 +319,7 @@ class Recorder:
 
         # low-rate buffers
         self._scalars: dict[str, _RowBuffer] = {}  # entity -> values[0]=float
+        self._scalar_by_name: dict[str, _RowBuffer] = {}
         self._texts: dict[str, _RowBuffer] = {}  # entity -> values[0]=text, values[1]=level
         self._states: dict[str, _RowBuffer] = {}  # entity -> values[0]=state
         self._state_paths: dict[str, str] = {}
@@ -648,10 +649,13 @@ class Recorder:
     def log_scalar(self, tick: int, sim_time: float, name: str, value: float) -> None:
         """A metric sample on ``metrics/<name>`` (``name`` may contain '/'), buffered."""
         self._check()
-        entity = _entity(METRICS_ROOT, name)
-        b = self._scalars.get(entity)
+        b = self._scalar_by_name.get(name)
         if b is None:
-            b = self._scalars[entity] = _RowBuffer(1)
+            entity = _entity(METRICS_ROOT, name)
+            b = self._scalars.get(entity)
+            if b is None:
+                b = self._scalars[entity] = _RowBuffer(1)
+            self._scalar_by_name[name] = b
         b.ticks.append(int(tick))
         b.times.append(float(sim_time))
         b.values[0].append(float(value))
