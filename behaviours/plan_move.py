@@ -74,7 +74,8 @@ class PlanMove(DisasmBehaviour):
             return motion.ik_goal(robot, motion.tool_poses_down(robot, point, tr.footprint[4]), q_ref, accept=approach_clear)
         if goal == "drop":
             b = sv.cell.bin_for(robot, tr.object_class)
-            point = np.array([b.center[0], b.center[1], sv.cell.drop_height_m])
+            # release low over the bin (the cell's clearance above its walls) so nothing bounces out
+            point = np.array([b.center[0], b.center[1], b.size[2] + sv.cell.drop_clearance_m])
             yaw = 0.0 if b.size[0] >= b.size[1] else np.pi / 2
             return motion.ik_goal(robot, motion.tool_poses_down(robot, point, yaw), q_ref)
         raise MotionError(f"unknown goal '{goal}' (goals: {', '.join(GOALS)})")

@@ -67,7 +67,7 @@ class CellConfig:
     bins: tuple[BinConfig, ...]
     camera: CameraConfig
     table_size: tuple[float, float, float] = (2.8, 2.4, 0.05)
-    physics_hz: float = 120.0
+    physics_hz: float = 60.0
     tick_hz: float = 30.0
     velocity_scaling: float = 1.0
     acceleration_scaling: float = 1.0
@@ -77,7 +77,7 @@ class CellConfig:
     planner: str = "RRTConnect"
     approach_height_m: float = 0.10
     lift_height_m: float = 0.12
-    drop_height_m: float = 0.30
+    drop_clearance_m: float = 0.10  # tool height above the bin walls at release
 
     def robot(self, name: str) -> RobotConfig:
         for r in self.robots:
@@ -254,7 +254,7 @@ def load_cell(value: str | Path) -> CellConfig:
         bins=tuple(bins),
         camera=camera,
         table_size=r.vec("table_size", 3, (2.8, 2.4, 0.05)),  # type: ignore[arg-type]
-        physics_hz=float(r.get("physics_hz", 120.0, num)),
+        physics_hz=float(r.get("physics_hz", 60.0, num)),
         tick_hz=float(r.get("tick_hz", 30.0, num)),
         velocity_scaling=float(r.get("velocity_scaling", 1.0, num)),
         acceleration_scaling=float(r.get("acceleration_scaling", 1.0, num)),
@@ -264,7 +264,7 @@ def load_cell(value: str | Path) -> CellConfig:
         planner=r.get("planner", "RRTConnect", str),
         approach_height_m=float(r.get("approach_height_m", 0.10, num)),
         lift_height_m=float(r.get("lift_height_m", 0.12, num)),
-        drop_height_m=float(r.get("drop_height_m", 0.30, num)),
+        drop_clearance_m=float(r.get("drop_clearance_m", 0.10, num)),
     )
 
 

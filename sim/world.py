@@ -24,6 +24,7 @@ from .kinematics import ArmKinematics, quat_from_matrix, rot_z
 from .urdf import JOINT_NAMES
 
 URDF = "urdf/ur10_vg10.urdf"
+_JOINTS = list(range(6))
 TABLE_COLOR = (0.55, 0.5, 0.45, 1.0)
 FIXTURE_COLOR = (0.35, 0.38, 0.42, 1.0)
 BIN_COLOR = (0.3, 0.6, 0.35, 1.0)
@@ -205,8 +206,7 @@ class World:
 
     # ------------------------------------------------------------------ robots
     def _set_q(self, robot: SimRobot, q) -> None:
-        for j in range(6):
-            p.resetJointState(robot.body, j, float(q[j]), physicsClientId=self.client)
+        p.resetJointStatesMultiDof(robot.body, _JOINTS, [[float(v)] for v in q], physicsClientId=self.client)
         robot.q = np.array(q, dtype=float)
 
     def link_poses(self, robot: str) -> tuple[np.ndarray, np.ndarray]:
@@ -243,7 +243,10 @@ class World:
         """Make an object a dynamic body (it is being picked up)."""
         o = self.objects[name]
         if not o.dynamic:
-            p.changeDynamics(o.body, -1, mass=o.spec.mass, physicsClientId=self.client)
+            p.changeDynamics(
+                o.body, -1, mass=o.spec.mass, restitution=0.0, rollingFriction=0.002, spinningFriction=0.002,
+                linearDamping=0.2, angularDamping=0.2, physicsClientId=self.client,
+            )
             o.dynamic, o.still_steps = True, 0
 
     def freeze(self, name: str) -> None:

@@ -17,12 +17,12 @@ bins:
   - {name: cell_bin_1, class: leaf_cell, robot: ur10_1, center: [-0.12, 0.62], size: [0.34, 0.34, 0.12]}
   - {name: module_bin_1, class: battery_module, robot: ur10_1, center: [-0.85, -0.60], size: [0.30, 0.46, 0.10]}
   - {name: cable_bin_1, class: cable, robot: ur10_1, center: [-0.45, -0.62], size: [0.26, 0.26, 0.10]}
-  - {name: screw_bin_1, class: screw, robot: ur10_1, center: [-1.05, -0.15], size: [0.20, 0.20, 0.10]}
+  - {name: screw_bin_1, class: screw, robot: ur10_1, center: [-1.05, -0.15], size: [0.24, 0.24, 0.10]}
   - {name: plate_bin_1, class: plate, robot: ur10_1, center: [-1.05, 0.25], size: [0.30, 0.30, 0.10]}
   - {name: top_bin_2, class: battery_top, robot: ur10_2, center: [0.75, -0.80], size: [0.70, 0.50, 0.10]}
   - {name: cell_bin_2, class: leaf_cell, robot: ur10_2, center: [0.12, -0.62], size: [0.34, 0.34, 0.12]}
   - {name: module_bin_2, class: battery_module, robot: ur10_2, center: [0.85, 0.60], size: [0.30, 0.46, 0.10]}
   - {name: cable_bin_2, class: cable, robot: ur10_2, center: [0.45, 0.62], size: [0.26, 0.26, 0.10]}
-  - {name: screw_bin_2, class: screw, robot: ur10_2, center: [1.05, 0.15], size: [0.20, 0.20, 0.10]}
+  - {name: screw_bin_2, class: screw, robot: ur10_2, center: [1.05, 0.15], size: [0.24, 0.24, 0.10]}
   - {name: plate_bin_2, class: plate, robot: ur10_2, center: [1.05, -0.25], size: [0.30, 0.30, 0.10]}
 camera: {width: 320, height: 240, fov_v_deg: 43, near: 0.05, far: 4.0}

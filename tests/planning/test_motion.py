@@ -1,0 +1,64 @@
+"""Planned motions in the real cell: every state of a planned path is collision-free, and a motion that
+would meet another robot's committed trajectory is delayed instead of colliding."""
+
+import numpy as np
+import pytest
+
+from bt_disasm.config import load_cell, load_pack
+from bt_disasm.planning.motion import MotionOptions, MotionService
+from bt_disasm.planning.scene import PlanningScene
+from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
+from bt_disasm.sim.world import World
+from bt_disasm.worldmodel import WorldModel
+
+
+@pytest.fixture()
+def setup():
+    cell, pack = load_cell("ur10_x2"), load_pack("nissan_env200")
+    world = World(cell, pack)
+    scene = PlanningScene(world.fixtures, [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in cell.robots], floor_z=0.01)
+    model = WorldModel((-0.33, -0.23, 0.0), (0.33, 0.23, 0.15))
+    motion = MotionService(world, scene, model, MotionOptions(), seed=3)
+    yield world, scene, motion
+    scene.close()
+    world.close()
+
+
+def _goal(motion, robot, xyz):
+    return motion.ik_goal(robot, motion.tool_poses_down(robot, np.array(xyz), 0.0), motion.start_q(robot))
+
+
+def test_every_state_of_a_planned_path_is_collision_free(setup):
+    world, scene, motion = setup
+    # from home to a pose behind a bin wall and back over the pack: the direct segment would not do
+    for goal_xyz in ([-0.12, 0.62, 0.22], [0.2, 0.0, 0.25], [-0.85, -0.6, 0.2]):
+        goal = _goal(motion, "ur10_1", goal_xyz)
+        traj = motion.plan_to("ur10_1", goal, "test")
+        ts = np.arange(0.0, traj.duration, 0.005)
+        others = motion.others_rest("ur10_1")
+        bad = [t for t, q in zip(ts, traj.sample_many(ts)) if not scene.state_valid("ur10_1", q, others)]
+        assert not bad, f"{len(bad)} states in collision, first at t={bad[0]:.3f}"
+        assert np.allclose(traj.positions[-1], goal)
+        motion.controller("ur10_1").truncate(world.time, goal)
+
+
+def test_conflicting_motion_is_delayed_not_collided(setup):
+    world, scene, motion = setup
+    # ur10_1 reaches to the middle of the pack; ur10_2 wants the same spot at the same time
+    g1 = _goal(motion, "ur10_1", [0.0, 0.05, 0.22])
+    seg1 = motion.commit("ur10_1", motion.plan_to("ur10_1", g1, "reach"), "reach")
+    # ur10_1 goes home again right after, so ur10_2's goal is free once it has left
+    back = motion.plan_to("ur10_1", np.asarray(world.cell.robot("ur10_1").home_q), "home")
+    motion.commit("ur10_1", back, "home")
+    g2 = _goal(motion, "ur10_2", [0.02, -0.02, 0.22])
+    traj2 = motion.plan_to("ur10_2", g2, "reach")
+    seg2 = motion.commit("ur10_2", traj2, "reach")
+    assert seg2.start > world.time + 1e-9, "the second robot should have been delayed"
+    assert motion.stats.delays_s[-1] > 0
+    # sampled over the whole timeline, the arms never come closer than the safety distance
+    ts = np.arange(0.0, seg2.end + 0.5, 0.01)
+    q1 = motion.controller("ur10_1").q_many(ts)
+    q2 = motion.controller("ur10_2").q_many(ts)
+    d = min(scene.min_robot_distance({"ur10_1": a, "ur10_2": b}, 1.0) for a, b in zip(q1, q2))
+    assert d >= motion.opts.safety_distance_m
+    assert seg1.end > seg1.start
