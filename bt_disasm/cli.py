@@ -19,7 +19,7 @@ def _run(args: argparse.Namespace) -> int:
     from .report import print_report
     from .treefile import TreeFileError
 
-    console = Console(stderr=False)
+    console = Console(stderr=False, width=None if sys.stdout.isatty() else 120)
     err = Console(stderr=True)
     opts = RunOptions(
         tree=args.tree,
@@ -93,6 +93,15 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--gui", action="store_true", help="PyBullet GUI (needs a display)")
     run.add_argument("--quiet", action="store_true")
     run.set_defaults(func=_run)
+    # other command groups live in their own modules; each adds its sub-commands here
+    for module in ("bt_disasm.treefile.commands", "bt_disasm.perception.commands", "bt_disasm.bench"):
+        try:
+            mod = __import__(module, fromlist=["register"])
+        except ModuleNotFoundError as e:
+            if e.name != module:
+                raise
+            continue
+        mod.register(sub)
     return ap
 
 

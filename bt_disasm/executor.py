@@ -165,6 +165,7 @@ class Episode:
             if self.on_tick is not None:
                 self.on_tick(TickInfo(tick, w.time, sum(o.removed for o in w.objects.values()), total))
         self.wall_time_s = time.perf_counter() - t_wall
+        self.ticks = tick
         self.final_status = status
         report = self.report()
         if self.recorder is not None:

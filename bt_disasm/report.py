@@ -16,12 +16,12 @@ PAPER = {
 def object_table(report: dict) -> Table:
     t = Table(title=f"Removal per object — {report['tree']} on {report['cell']}, planner {report['planner']}, seed {report['seed']}")
     t.add_column("#", justify="right")
-    t.add_column("Object")
+    t.add_column("Object", no_wrap=True)
     t.add_column("Robot")
     t.add_column("Start (s)", justify="right")
     t.add_column("Removal time (s)", justify="right")
     t.add_column("Path length (cm)", justify="right")
-    t.add_column("Bin")
+    t.add_column("Bin", no_wrap=True)
     order = {n: i for i, n in enumerate(report["removal_order"])}
     rows = sorted(report["objects"], key=lambda o: order.get(o["name"], 10**6))
     for i, o in enumerate(rows, 1):

@@ -113,6 +113,10 @@ class EpisodeRecorder:
         for tt, txt in sv.reservations.events[self._n_res :]:
             rec.log_event(tick, t, txt, "INFO", entity="log/reservations")
         self._n_res = len(sv.reservations.events)
+        if tick % 30 == 0:  # the executed tool path grows along the timeline
+            for robot, pts in getattr(ep, "executed", {}).items():
+                if len(pts) > 1:
+                    rec.log_path(tick, t, robot, "executed", np.array(pts))
         if tick % 3 == 0:
             rec.log_scalar(tick, t, "removed", float(sum(o.removed for o in w.objects.values())))
             rec.log_scalar(tick, t, "robot_separation_m", float(ep.monitor.last_separation_m))
@@ -122,6 +126,6 @@ class EpisodeRecorder:
         w = self.ep.world
         for robot, pts in self.ep.executed.items():
             if len(pts) > 1:
-                rec.log_path(0, 0.0, robot, "executed", np.array(pts))
+                rec.log_path(self.ep.ticks, w.time, robot, "executed", np.array(pts))
         rec.log_event(0, w.time, "report: " + json.dumps({k: report[k] for k in ("removed", "total", "makespan_s", "collisions", "min_separation_m")}), "INFO")
         rec.close()
