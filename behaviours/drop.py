@@ -23,7 +23,7 @@ class Drop(DisasmBehaviour):
         sv.world.objects[name].removed = True
         sv.motion.scene.detach(robot)
         sv.reservations.release_claims(robot, self.now)
-        sv.reservations.release_zones(robot, self.now)
+        sv.reservations.release_zones(robot, self.now, at_home=False)
         rec = sv.current.get(robot)
         if rec is not None:
             rec.t_drop = self.now

@@ -105,8 +105,11 @@ class PlanMove(DisasmBehaviour):
             return self.fail(self._error)
         if not self._planned:
             return py_trees.common.Status.RUNNING
+        if self._segment is not None and self._segment.aborted:
+            return self.fail("protective stop")
         if self._segment is None or self.now >= self._segment.end:
             if self.get_input("goal") == "home":
+                self.sv.reservations.release_zones(self.robot, self.now, at_home=True)
                 rec = self.sv.current.get(self.robot)
                 if rec is not None and rec.t_drop is not None and rec.t_end is None:
                     rec.t_end = self.now

@@ -14,10 +14,19 @@ from bt_disasm.worldmodel import TrackState
 from .base import ROBOT_PORT, DisasmBehaviour
 
 
+CLASS_STEP_M = 0.5  # with physical precedence, one class of priority weighs like this much extra distance
+YIELD_WEIGHT = 0.5  # how strongly a robot leaves a target to another robot that is nearer to it
+
+
 class RankTargets(DisasmBehaviour):
+    """``precedence: class`` is the paper's rule (nothing of a lower class while a higher one remains);
+    ``physical`` makes every uncovered object a candidate, ordered by class priority, distance and by how much
+    nearer another robot is (so robots keep to their side and none idles while reachable work remains)."""
+
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
         "reach_fraction": PortInformation(data_type=float, required=False, default_value=0.85, description="of the 1.3 m UR10 reach"),
+        "precedence": PortInformation(data_type=str, required=False, default_value="class", description="class | physical"),
     }
     OUTPUT_PORTS = {"target": PortInformation(data_type=int, required=True, description="chosen track id")}
 
@@ -30,17 +39,31 @@ class RankTargets(DisasmBehaviour):
         active = sv.model.active()
         if not active:
             return []
+        mode = self.get_input("precedence")
+        if mode not in ("class", "physical"):
+            raise ValueError(f"precedence '{mode}' should be class or physical")
         # strict precedence by class: nothing of a lower class while a higher one is still in the pack
         top = min(priority.get(t.object_class, len(priority)) for t in active)
         out = []
         for t in active:
-            if t.state != TrackState.DETECTED or priority.get(t.object_class, len(priority)) != top:
+            rank = priority.get(t.object_class, len(priority))
+            if t.state != TrackState.DETECTED or (mode == "class" and rank != top):
                 continue
             if sv.model.covered(t) or np.linalg.norm(t.grasp_point - shoulder) > reach:
                 continue
             out.append(t)
         base = np.array(rc.base_xyz)
-        out.sort(key=lambda t: (math.dist(t.grasp_point, base), t.id))
+        others = [np.array(r.base_xyz) for r in sv.cell.robots if r.name != self.robot]
+
+        def cost(t) -> tuple:
+            mine = math.dist(t.grasp_point, base)
+            if mode == "class":
+                return (mine, t.id)
+            nearest_other = min((math.dist(t.grasp_point, o) for o in others), default=math.inf)
+            c = priority.get(t.object_class, len(priority)) * CLASS_STEP_M + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other)
+            return (round(c, 9), t.id)
+
+        out.sort(key=cost)
         return out
 
     def update(self) -> py_trees.common.Status:

@@ -15,6 +15,7 @@ class ReserveZone(DisasmBehaviour):
         "robot": ROBOT_PORT,
         "target": TARGET_IN,
         "zones": PortInformation(data_type=str, required=False, default_value="", description="comma-separated zone names; empty: claim the object only"),
+        "hold": PortInformation(data_type=str, required=False, default_value="until_exit", description="until_exit (released when the robot has left with the object) | until_home (the whole cycle, as the paper)"),
     }
     OUTPUT_PORTS = {}
 
@@ -25,7 +26,7 @@ class ReserveZone(DisasmBehaviour):
             return self.fail(f"target {target} is taken")
         zones = [z.strip() for z in self.get_input("zones").split(",") if z.strip()]
         try:
-            got = sv.reservations.reserve(robot, zones, self.now)
+            got = sv.reservations.reserve(robot, zones, self.now, self.get_input("hold"))
         except KeyError as e:
             return self.fail(str(e))
         if not got:

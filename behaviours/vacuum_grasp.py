@@ -76,6 +76,8 @@ class VacuumGrasp(DisasmBehaviour):
         if self._error is not None:
             return self.fail(self._error)
         sv, robot = self.sv, self.robot
+        if self._segment is not None and self._segment.aborted:
+            return self.fail("protective stop")
         if self._pending is not None or (self._segment is not None and self.now < self._segment.end):
             return py_trees.common.Status.RUNNING
         if self._phase == "descend":

@@ -138,6 +138,9 @@ class Episode:
         self.executed: dict[str, list[np.ndarray]] = {n: [prev_tool[n]] for n in self.robot_names}
         self.path_total = {n: 0.0 for n in self.robot_names}
         total = len(self.pack.objects)
+        self.time_use = {n: {"busy_s": 0.0, "waiting_s": 0.0, "idle_s": 0.0} for n in self.robot_names}
+        workers = dict(zip(self.robot_names, self.tree.root.children)) if len(self.tree.root.children) == len(self.robot_names) else {}
+        n_stops = 0
         while True:
             self.tree.tick()
             status = self.tree.root.status
@@ -147,8 +150,20 @@ class Episode:
                 break
             if w.time >= self.opts.time_limit_s:
                 break
+            t_before = w.time
             w.step(dt)
             tick += 1
+            for n in self.robot_names:  # what each robot did during this tick
+                use = self.time_use[n]
+                if w.robots[n].controller.moving_at(t_before):
+                    use["busy_s"] += dt
+                elif n in workers and workers[n].status == py_trees.common.Status.RUNNING:
+                    use["waiting_s"] += dt
+                else:
+                    use["idle_s"] += dt
+            for ts, victim, other, d in self.monitor.protective_stops[n_stops:]:
+                self.services.log("WARN", f"protective stop: {victim} held (separation {d:.3f} m to {other})")
+            n_stops = len(self.monitor.protective_stops)
             for n in self.robot_names:
                 pos = w.link_pose(n, "tool_link")[0]
                 d = float(np.linalg.norm(pos - prev_tool[n]))
@@ -213,8 +228,12 @@ class Episode:
         robots = {}
         for n in self.robot_names:
             mine = [o for o in objects if o["robot"] == n and o["removal_time_s"] is not None]
+            use = self.time_use[n]
+            span = max(sum(use.values()), 1e-9)
             robots[n] = {
                 "objects": len(mine),
+                **{k: _r(v) for k, v in use.items()},
+                "idle_fraction": _r((use["idle_s"] + use["waiting_s"]) / span),
                 "removal_time_s": _r(sum(o["removal_time_s"] for o in mine)),
                 "path_length_m": _r(sum(o["path_length_m"] for o in mine)),
                 "tool_path_total_m": _r(self.path_total[n]),
@@ -238,6 +257,7 @@ class Episode:
             "makespan_s": _r(max((o["t_drop"] for o in objects if o["t_drop"] is not None), default=0.0)),
             "sim_time_s": _r(w.time),
             "collisions": len(self.monitor.collisions),
+            "protective_stops": len(self.monitor.protective_stops),
             "collision_events": [vars(c) for c in self.monitor.collisions[:50]],
             "min_separation_m": _r(self.monitor.min_separation_m, 4),
             "safety_distance_m": self.cell.safety_distance_m,

@@ -1,5 +1,10 @@
 """Runtime safety monitor: robot-robot separation and contacts, checked at every physics step.
 
+Speed and separation monitoring in the spirit of ISO/TS 15066: when two arms come closer than the cell's
+safety distance, the lower-priority one (the one whose motion started later) makes a protective stop: its
+committed motion is dropped and it holds where it is; the behaviour that commanded it sees the abort and
+fails, so the tree can recover. Stops are counted and logged.
+
 Why at every physics step (not every tick): a collision that begins and ends between two ticks is still a
 collision. Contacts count as collisions when bodies interpenetrate: robot-robot, robot-fixture (except the
 mounted base), and robot-object unless the object is the one the robot holds.
@@ -32,8 +37,20 @@ class SafetyMonitor:
     last_separation_m: float = SEPARATION_CAP_M
     collisions: list[CollisionEvent] = field(default_factory=list)
     below_safety_steps: int = 0
+    protective_stops: list[tuple[float, str, str, float]] = field(default_factory=list)  # time, stopped, other, distance
     _active: set[tuple[str, str]] = field(default_factory=set)
     _link_cache: dict[int, list[int]] = field(default_factory=dict)
+
+    def _protective_stop(self, world, ra, rb, d: float) -> None:
+        t = world.time
+        moving = [r for r in (ra, rb) if r.controller.moving_at(t)]
+        if not moving:
+            return
+        # lower priority: the motion that started later
+        victim = max(moving, key=lambda r: next(s.start for s in r.controller.segments if s.start <= t < s.end))
+        other = rb if victim is ra else ra
+        victim.controller.truncate(t, victim.q)
+        self.protective_stops.append((t, victim.name, other.name, d))
 
     def _links(self, world, robot) -> list[int]:
         links = self._link_cache.get(robot.body)
@@ -56,6 +73,7 @@ class SafetyMonitor:
                         self.min_separation_m, self.min_separation_time = d, world.time
                     if d < self.safety_distance_m:
                         self.below_safety_steps += 1
+                        self._protective_stop(world, ra, rb, d)
         self.last_separation_m = sep
         now: set[tuple[str, str]] = set()
         for r in robots:

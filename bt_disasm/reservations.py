@@ -20,6 +20,7 @@ class Reservations:
     model: WorldModel
     zones: dict[str, ZoneConfig]
     holders: dict[str, str] = field(default_factory=dict)  # zone -> robot
+    policy: dict[str, str] = field(default_factory=dict)  # zone -> until_exit | until_home
     events: list[tuple[float, str]] = field(default_factory=list)
 
     def claim(self, track_id: int, robot: str, t: float) -> bool:
@@ -31,8 +32,10 @@ class Reservations:
         self.events.append((t, f"{robot} claims {tr.label}"))
         return True
 
-    def reserve(self, robot: str, zones: list[str], t: float) -> bool:
+    def reserve(self, robot: str, zones: list[str], t: float, hold: str = "until_exit") -> bool:
         """All of ``zones`` or none (no hold-and-wait on part of them)."""
+        if hold not in ("until_exit", "until_home"):
+            raise KeyError(f"hold '{hold}' should be until_exit or until_home")
         for z in zones:
             if z not in self.zones:
                 raise KeyError(f"unknown zone '{z}' (zones: {', '.join(self.zones) or 'none'})")
@@ -41,11 +44,13 @@ class Reservations:
         for z in zones:
             if self.holders.get(z) != robot:
                 self.holders[z] = robot
+                self.policy[z] = hold
                 self.events.append((t, f"{robot} reserves zone {z}"))
         return True
 
-    def release_zones(self, robot: str, t: float) -> None:
-        for z in [z for z, r in self.holders.items() if r == robot]:
+    def release_zones(self, robot: str, t: float, at_home: bool = True) -> None:
+        """Release the robot's zones (at home: all of them; elsewhere only the ``until_exit`` ones)."""
+        for z in [z for z, r in self.holders.items() if r == robot and (at_home or self.policy.get(z) != "until_home")]:
             del self.holders[z]
             self.events.append((t, f"{robot} releases zone {z}"))
 
@@ -59,7 +64,7 @@ class Reservations:
         """A robot that holds its object and has every link point out of a zone no longer needs it."""
         if not holding:
             return
-        for z in [z for z, r in self.holders.items() if r == robot]:
+        for z in [z for z, r in self.holders.items() if r == robot and self.policy.get(z) == "until_exit"]:
             zone = self.zones[z]
             if not any(zone.contains(pt) for pt in points):
                 del self.holders[z]

@@ -16,6 +16,7 @@ class Segment:
     start: float  # sim time at which the trajectory starts
     traj: object  # bt_disasm.planning.trajectory.Trajectory (duration, sample, sample_many)
     label: str = ""
+    aborted: bool = False  # cut short by a protective stop
 
     @property
     def end(self) -> float:
@@ -77,8 +78,14 @@ class MotionController:
             self.q_rest = np.asarray(seg.traj.positions[-1], dtype=float)
             self.rest_since = seg.end
 
+    def moving_at(self, t: float) -> bool:
+        return any(seg.start <= t < seg.end for seg in self.segments)
+
     def truncate(self, t: float, q: np.ndarray) -> None:
         """Stop now (contact, protective stop): drop the rest of the commitments and hold ``q``."""
+        for seg in self.segments:
+            if seg.end > t:
+                seg.aborted = True
         self.segments = []
         self.q_rest = np.asarray(q, dtype=float).copy()
         self.rest_since = t

@@ -1,6 +1,7 @@
 # The paper's protocol as a configuration of the same behaviours: one zone ("pack", defined in the pack
-# file) covers the whole pack; a robot holds it from before it moves to its target until it has left the
-# pack with the object, so the robots take turns in the pack exactly as in the paper's Algorithm 2.
+# file) covers the whole pack; a robot holds it for its whole cycle (claim -> grasp -> bin -> home), so the
+# robots take turns and the makespan is the sum of the per-object times, as in the paper's Table 1; targets
+# follow the paper's strict class priority.
 main_tree_to_execute: Disassembly
 include: [robot_worker.yaml]
 trees:
@@ -9,4 +10,4 @@ trees:
       name: robots
       policy: success_on_all
       children:
-        - PerRobot: {ID: RobotWorker, zones: pack}
+        - PerRobot: {ID: RobotWorker, zones: pack, hold: until_home, precedence: class}

@@ -5,7 +5,7 @@
 # uncover more); stop when none is left.
 trees:
   RobotWorker:
-    _ports: {robot: "", zones: ""}
+    _ports: {robot: "", zones: "", hold: until_exit, precedence: class}
     Inverter:
       name: until_no_work
       child:
@@ -26,8 +26,8 @@ trees:
                           name: pick_and_place
                           memory: true
                           children:
-                            - RankTargets: {name: rank, robot: "{robot}", target: "{target}"}
-                            - ReserveZone: {name: reserve, robot: "{robot}", target: "{target}", zones: "{zones}"}
+                            - RankTargets: {name: rank, robot: "{robot}", target: "{target}", precedence: "{precedence}"}
+                            - ReserveZone: {name: reserve, robot: "{robot}", target: "{target}", zones: "{zones}", hold: "{hold}"}
                             - PlanMove: {name: to_pregrasp, robot: "{robot}", goal: pregrasp, target: "{target}"}
                             - VacuumGrasp: {name: grasp, robot: "{robot}", target: "{target}"}
                             - Retry:

@@ -19,19 +19,23 @@ from py_trees.ports_utils import NOOP_LOGGER, PortsLogger
 
 from .diagnostics import Diagnostic, TreeFileError
 from .document import TreeDocument
+from .parameters import apply_overrides
 from .reader import parse_tree_file
 from .validate import validate
 
 
 def build_tree(
-    doc: TreeDocument, registry: Mapping[str, Any], logger: PortsLogger | None = None
+    doc: TreeDocument, registry: Mapping[str, Any], logger: PortsLogger | None = None,
+    overrides: Mapping[str, str] | None = None,
 ) -> py_trees.behaviour.Behaviour:
     """Validate *doc*, then build its main tree; raises :class:`TreeFileError` listing every problem.
 
     ``registry`` maps tags to PortsMixin classes (or ``functools.partial`` of them), as for py_trees'
-    ``parse_behaviour_tree_xml``.
+    ``parse_behaviour_tree_xml``. ``overrides`` sets tree parameters first (``{"name": "value"}`` for
+    the main tree's ``_ports``, ``{"Tree.name": ...}`` for another tree's; see :mod:`.parameters`).
     """
-    errors = validate(doc, registry)
+    errors = apply_overrides(doc, overrides) if overrides else []
+    errors += validate(doc, registry)
     if errors:
         raise TreeFileError(errors)
     logger = logger or NOOP_LOGGER
@@ -66,10 +70,11 @@ def build_tree(
 
 def load_tree(
     path: str | os.PathLike[str], robots: Sequence[str], registry: Mapping[str, Any],
-    logger: PortsLogger | None = None,
+    logger: PortsLogger | None = None, overrides: Mapping[str, str] | None = None,
+    search_paths: Sequence[str | os.PathLike[str]] = (),
 ) -> py_trees.behaviour.Behaviour:
-    """Parse a tree file (YAML or XML) and build its main tree."""
-    return build_tree(parse_tree_file(path, robots), registry, logger)
+    """Parse a tree file (YAML or XML) and build its main tree, with parameter ``overrides`` applied."""
+    return build_tree(parse_tree_file(path, robots, search_paths), registry, logger, overrides)
 
 
 def to_xml(doc: TreeDocument) -> str:

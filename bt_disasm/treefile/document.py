@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from typing import Any
 
 from .diagnostics import Diagnostic, Location
 
@@ -62,6 +63,8 @@ class TreeDocument:
     robots: list[str]
     files: list[str] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
+    # (tree ID, port) -> the parameters.Override that set it from the command line
+    overrides: dict[tuple[str, str], Any] = field(default_factory=dict)
 
     @property
     def main_tree_id(self) -> str | None:

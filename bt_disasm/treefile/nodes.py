@@ -12,7 +12,7 @@ import functools
 import inspect
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, get_origin
 
 import py_trees
 from py_trees.parsers.behaviour_tree_xml import COMPOSITE_NODES_TAGS, DECORATOR_NODES, get_class_from_registry
@@ -159,8 +159,34 @@ def literal_problem(value: str, annotation: Any) -> str:
         return ""
     text = f"'{value}' is not a valid {type_name(annotation)}"
     if inspect.isclass(annotation) and issubclass(annotation, enum.Enum):
-        text += f" (one of: {', '.join(m.name for m in annotation)})"
+        text += f" (one of: {', '.join(enum_choices(annotation))})"
     return text
+
+
+def enum_choices(annotation: type[enum.Enum]) -> list[str]:
+    """How a tree file may spell each member: its name, and its value where that is a different string."""
+    return [m.name if not isinstance(m.value, str) or m.value == m.name else f"{m.value} ({m.name})"
+            for m in annotation]
+
+
+def port_literal_problem(value: str, data_type: Any) -> str:
+    """Why *value* cannot be a constant for an input port of *data_type* (``""`` if it can).
+
+    Stricter than :func:`literal_problem`: ``PortsMixin.setup_ports`` refuses what it cannot convert
+    (``object`` and other unconvertible types included) instead of passing the string on.
+    """
+    if data_type is str:
+        return ""
+    try:
+        ok, _ = convert_str_to_type(value, data_type)
+    except Exception:  # conversions raise whatever the target type raises
+        ok = False
+    if ok:
+        return ""
+    if not (inspect.isclass(data_type) and issubclass(data_type, enum.Enum)) and data_type not in (int, float, bool):
+        if get_origin(data_type) is None:
+            return f"a value of type {type_name(data_type)} cannot be written as a literal; bind it to a {{key}}"
+    return literal_problem(value, data_type) or f"'{value}' is not a valid {type_name(data_type)}"
 
 
 def takes_python_object(annotation: Any) -> bool:

@@ -25,8 +25,9 @@ XML_SUFFIXES = (".xml",)
 class _DocumentLoader:
     """Accumulates trees and diagnostics over a main file and its includes."""
 
-    def __init__(self, robots: Sequence[str]) -> None:
+    def __init__(self, robots: Sequence[str], search_paths: Sequence[str | os.PathLike[str]] = ()) -> None:
         self.robots = list(robots)
+        self.search_paths = [os.fspath(p) for p in search_paths]
         self.source = SourceMap()
         self.diagnostics: list[Diagnostic] = []
         self.fatal = False
@@ -65,10 +66,26 @@ class _DocumentLoader:
         self._stack.append((resolved, path))
         base = os.path.dirname(path)
         for target, loc in content.includes:
-            self.load(target if os.path.isabs(target) else os.path.join(base, target), loc)
+            self.load(self._resolve_include(target, base), loc)
         self._stack.pop()
         self._done.add(resolved)
         return content
+
+    def _resolve_include(self, target: str, base: str) -> str:
+        """An include path: absolute, else relative to the including file, else in a search path.
+
+        When no candidate exists the relative path is returned, so the error names what was written.
+        """
+        if os.path.isabs(target):
+            return target
+        relative = os.path.join(base, target)
+        if os.path.exists(relative):
+            return relative
+        for directory in self.search_paths:
+            candidate = os.path.join(directory, target)
+            if os.path.exists(candidate):
+                return candidate
+        return relative
 
     def _read(self, path: str, via: Location | None) -> FileContent:
         where = via or Location(path, 1, 1)
@@ -101,15 +118,19 @@ def _main_tree(main: FileContent, loader: _DocumentLoader) -> tuple[str, Locatio
     return None
 
 
-def parse_tree_file(path: str | os.PathLike[str], robots: Sequence[str] = ()) -> TreeDocument:
+def parse_tree_file(
+    path: str | os.PathLike[str], robots: Sequence[str] = (), search_paths: Sequence[str | os.PathLike[str]] = (),
+) -> TreeDocument:
     """Read a YAML or BT.CPP v4 XML tree file, with its includes, into a :class:`TreeDocument`.
+
+    Includes are looked up relative to the including file first, then in each of *search_paths*.
 
     Raises :class:`TreeFileError` when a file cannot be read at all (missing, syntax error); problems
     confined to single nodes are kept in ``doc.diagnostics`` so :func:`validate` can report them with
     everything else.
     """
     shown = os.fspath(path)
-    loader = _DocumentLoader(robots)
+    loader = _DocumentLoader(robots, search_paths)
     main = loader.load(shown, None)
     if loader.fatal or main is None:
         raise TreeFileError(loader.diagnostics)

@@ -25,6 +25,7 @@ from .nodes import (
     constructor_params,
     known_tags,
     literal_problem,
+    port_literal_problem,
     takes_python_object,
 )
 
@@ -45,6 +46,7 @@ class _Validator:
         self.trees = doc.trees
         self.errors: list[Diagnostic] = list(doc.diagnostics)
         self._used_keys: dict[str, set[str]] = {}
+        self._param_uses: dict[tuple[str, str], list[tuple[str, Any, bool, Location]]] = {}
 
     def error(self, loc: Location, message: str, hint: str = "") -> None:
         self.errors.append(Diagnostic.at(loc, message, hint))
@@ -54,9 +56,76 @@ class _Validator:
         for bt in self.trees.values():
             self.check_tree(bt)
         acyclic = self.check_subtree_recursion()
+        if acyclic:
+            self.check_parameter_values()
         if main_ok and acyclic:
             self.check_unique_names(self.trees[self.doc.main_tree_id or ""])
         return sorted_diagnostics(self.errors)
+
+    # -- parameters -------------------------------------------------------------------------------
+    def parameter_uses(self, tree_id: str, port: str) -> list[tuple[str, Any, bool, Location]]:
+        """Where tree port *port* of *tree_id* ends up typed: ``(what, type, is_port, location)``.
+
+        Follows SubTrees that pass the port on (``x: "{port}"``), so a literal given at the top is
+        checked against the node that finally reads it. Needs acyclic SubTrees.
+        """
+        key = (tree_id, port)
+        if key in self._param_uses:
+            return self._param_uses[key]
+        uses: list[tuple[str, Any, bool, Location]] = []
+        self._param_uses[key] = uses
+        ref = "{" + port + "}"
+        for elem in self.trees[tree_id].iter():
+            for attr, value in elem.attrib.items():
+                if value != ref or attr == "name":
+                    continue
+                spec = classify(elem.tag, self.registry)
+                loc = self.doc.location(elem, attr)
+                if spec.kind is NodeKind.SUBTREE and elem.get("ID") in self.trees and attr != "ID":
+                    uses.extend(self.parameter_uses(elem.get("ID", ""), attr))
+                elif spec.has_ports and spec.cls is not None:
+                    inputs = spec.cls.input_ports()  # type: ignore[attr-defined]
+                    if attr in inputs:
+                        uses.append((f"input port '{attr}' of '{elem.tag}'", inputs[attr].data_type, True, loc))
+                elif spec.kind is NodeKind.DECORATOR and spec.cls is not None:
+                    param = constructor_params(spec.cls).get(attr)
+                    if param is not None and not takes_python_object(param.annotation):
+                        uses.append((f"argument '{attr}' of '{elem.tag}'", param.annotation, False, loc))
+        return uses
+
+    def _check_parameter_value(self, tree_id: str, port: str, value: str, loc: Location, what: str) -> None:
+        try:
+            if is_key(value):
+                return
+        except ValueError:
+            return  # reported by check_value
+        for use, annotation, is_port, use_loc in self.parameter_uses(tree_id, port):
+            problem = port_literal_problem(value, annotation) if is_port else literal_problem(value, annotation)
+            if problem:
+                self.error(loc, f"{what} is used as {use}: {problem}", f"it is used at {use_loc}")
+                return
+
+    def check_parameter_values(self) -> None:
+        """Literal parameter values (defaults, SubTree arguments, ``--set``) must suit the nodes using them."""
+        for tree_id, bt in self.trees.items():
+            for port, value in bt.attrib.items():
+                if port == "ID":
+                    continue
+                override = self.doc.overrides.get((tree_id, port))
+                what = (f"{override.spelling}: parameter '{port}' of tree '{tree_id}'" if override
+                        else f"default '{value}' of parameter '{port}' of tree '{tree_id}'")
+                self._check_parameter_value(tree_id, port, value, self.doc.location(bt, port), what)
+            for elem in bt.iter():
+                if classify(elem.tag, self.registry).kind is not NodeKind.SUBTREE:
+                    continue
+                target = elem.get("ID", "")
+                if target not in self.trees:
+                    continue
+                for attr, value in elem.attrib.items():
+                    if attr in SUBTREE_OWN_ATTRIBUTES:
+                        continue
+                    self._check_parameter_value(target, attr, value, self.doc.location(elem, attr),
+                                                f"value '{value}' passed to port '{attr}' of tree '{target}'")
 
     # -- document level --------------------------------------------------------------------------
     def check_main_tree(self) -> bool:
@@ -232,8 +301,9 @@ class _Validator:
             loc = self.doc.location(elem, attr)
             kind = self.check_value(value, loc)
             if attr in inputs:
-                if kind is False:
-                    self._literal(value, inputs[attr].data_type, loc, f"input port '{attr}' of '{tag}'")
+                problem = port_literal_problem(value, inputs[attr].data_type) if kind is False else ""
+                if problem:
+                    self.error(loc, f"input port '{attr}' of '{tag}': {problem}")
             elif attr in outputs:
                 if kind is False:
                     self.error(loc, f"output port '{attr}' of '{tag}' must be bound to a blackboard key",

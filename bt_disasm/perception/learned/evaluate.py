@@ -1,0 +1,255 @@
+"""Evaluation on held-out rendered scenes: per-class precision/recall/mask IoU at IoU >= 0.5, 3-D grasp-point
+error, time per frame, load time, and plots (prediction grid, precision-recall curves).
+
+What counts (the robot's view of the task): a ground-truth object is a *target* when the oracle, given its
+true mask, yields a detection (a usable top face; lower cells of a stack show only side faces and are not
+targets). A prediction counts when it yields a detection too. Predictions are matched greedily by score to
+targets of the same class at mask IoU >= 0.5; a prediction that matches only a non-target object (a side
+sliver) is ignored, anything else unmatched is a false positive. The grasp-point error is measured on
+matched targets whose true mask is not partial (not cut by the image border or an arm), against the true
+top-face centre.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from bt_disasm.sim.camera import CameraImage
+
+from ..detection import detection_from_mask
+from .dataset import CLASSES, ROBOT_ID, Dataset
+
+IOU_THRESHOLD = 0.5
+FAKE_ROBOT_BODY = 1_000_000
+
+
+@dataclass
+class _Pred:
+    cls: int
+    score: float
+    mask: np.ndarray
+    grasp: np.ndarray
+
+
+def camera_image(ds: Dataset, i: int) -> CameraImage:
+    seg = np.where(ds.inst[i] == ROBOT_ID, FAKE_ROBOT_BODY, -1).astype(np.int32)
+    return CameraImage(ds.rgb[i], ds.depth_m[i], seg, seg.copy(), ds.K, ds.T_world_cam[i], str(ds.camera[i]), 0.0)
+
+
+def _iou(a: np.ndarray, b: np.ndarray) -> float:
+    inter = np.count_nonzero(a & b)
+    return inter / max(1, np.count_nonzero(a | b))
+
+
+def evaluate(
+    perception,
+    ds: Dataset,
+    progress: Callable[[int], None] | None = None,
+    keep_images: int = 12,
+) -> dict:
+    """Run ``perception`` (a LearnedPerception) over ``ds``; returns the report dict (plus '_plots' data)."""
+    C = len(CLASSES)
+    per_class = {c: {"tp": 0, "fp": 0, "fn": 0, "ious": []} for c in range(C)}
+    scored: dict[int, list[tuple[float, bool]]] = {c: [] for c in range(C)}  # (score, is_tp) for PR curves
+    n_targets = np.zeros(C, int)
+    grasp_err, oracle_err = [], []
+    times = []
+    shown = []
+    perception.robot_bodies = {FAKE_ROBOT_BODY}
+    thr = perception.score_threshold
+    for i in range(len(ds)):
+        img = camera_image(ds, i)
+        blocked = ds.inst[i] == ROBOT_ID
+        # ground truth targets
+        targets, ignored = [], []
+        for iid, ci, top, _name in ds.objects(i):
+            m = ds.inst[i] == iid
+            det = detection_from_mask(m, img.depth_m, img.K, img.T_world_cam, CLASSES[ci], 1.0, img.robot, blocked)
+            if det is None:
+                ignored.append((ci, m))
+            else:
+                targets.append((ci, m, top, det))
+        # predictions (timed like the loop: segmentation + detections)
+        t = time.perf_counter()
+        insts = perception.segment(img)
+        preds: list[_Pred] = []
+        for inst in insts:
+            det = detection_from_mask(inst.mask, img.depth_m, img.K, img.T_world_cam, CLASSES[inst.class_index], inst.score, img.robot, blocked)
+            if det is not None:
+                preds.append(_Pred(inst.class_index, inst.score, inst.mask, det.grasp_point))
+        times.append(time.perf_counter() - t)
+        preds.sort(key=lambda q: -q.score)
+        for ci, *_ in targets:
+            n_targets[ci] += 1
+        used = set()
+        for q in preds:
+            best, best_iou = None, IOU_THRESHOLD
+            for j, (ci, m, top, det) in enumerate(targets):
+                if ci != q.cls or j in used:
+                    continue
+                v = _iou(q.mask, m)
+                if v >= best_iou:
+                    best, best_iou = j, v
+            if best is None:
+                if any(ci == q.cls and _iou(q.mask, m) >= IOU_THRESHOLD for ci, m in ignored):
+                    continue
+                scored[q.cls].append((q.score, False))
+                if q.score >= thr:
+                    per_class[q.cls]["fp"] += 1
+                continue
+            used.add(best)
+            scored[q.cls].append((q.score, True))
+            if q.score < thr:
+                continue
+            per_class[q.cls]["tp"] += 1
+            per_class[q.cls]["ious"].append(best_iou)
+            ci, m, top, det = targets[best]
+            if not det.partial:
+                grasp_err.append(float(np.linalg.norm(q.grasp - top)))
+                oracle_err.append(float(np.linalg.norm(det.grasp_point - top)))
+        if len(shown) < keep_images:
+            shown.append((i, [(q.cls, q.score, q.mask) for q in preds if q.score >= thr]))
+        if progress:
+            progress(1)
+    classes = {}
+    for c in range(C):
+        pc = per_class[c]
+        tp, fp = pc["tp"], pc["fp"]
+        fn = int(n_targets[c]) - tp
+        classes[CLASSES[c]] = {
+            "precision": round(tp / (tp + fp), 4) if tp + fp else None,
+            "recall": round(tp / (tp + fn), 4) if tp + fn else None,
+            "mask_iou": round(float(np.mean(pc["ious"])), 4) if pc["ious"] else None,
+            "targets": int(n_targets[c]),
+            "tp": tp,
+            "fp": fp,
+            "fn": fn,
+        }
+    ge = np.array(grasp_err) * 1000
+    oe = np.array(oracle_err) * 1000
+    ms = np.array(times) * 1000
+    report = {
+        "images": len(ds),
+        "dataset_seed": ds.meta.get("seed"),
+        "iou_threshold": IOU_THRESHOLD,
+        "score_threshold": thr,
+        "classes": classes,
+        "grasp_error_mm": {
+            "median": round(float(np.median(ge)), 3) if len(ge) else None,
+            "p95": round(float(np.percentile(ge, 95)), 3) if len(ge) else None,
+            "n": int(len(ge)),
+            "oracle_median": round(float(np.median(oe)), 3) if len(oe) else None,
+            "oracle_p95": round(float(np.percentile(oe, 95)), 3) if len(oe) else None,
+        },
+        "ms_per_frame": round(float(np.median(ms)), 2),
+        "ms_per_frame_mean": round(float(ms.mean()), 2),
+        "ms_per_frame_p95": round(float(np.percentile(ms, 95)), 2),
+        "load_s": round(float(getattr(perception, "load_s", float("nan"))), 3),
+        "_plots": {"shown": shown, "scored": scored, "n_targets": n_targets.tolist()},
+    }
+    return report
+
+
+def meets_targets(report: dict) -> list[str]:
+    """The issue's thresholds; returns what fails (empty = all met)."""
+    bad = []
+    for c, v in report["classes"].items():
+        if v["targets"] == 0:
+            continue
+        for k in ("precision", "recall"):
+            if v[k] is None or v[k] < 0.95:
+                bad.append(f"{c} {k} {v[k]}")
+    g = report["grasp_error_mm"]
+    if g["median"] is None or g["median"] > 5.0:
+        bad.append(f"grasp median {g['median']} mm")
+    if g["p95"] is None or g["p95"] > 10.0:
+        bad.append(f"grasp p95 {g['p95']} mm")
+    if report["ms_per_frame"] > 30.0:
+        bad.append(f"{report['ms_per_frame']} ms/frame")
+    if report["load_s"] > 2.0:
+        bad.append(f"load {report['load_s']} s")
+    return bad
+
+
+# ---------------------------------------------------------------------------------------------- plots
+
+_COLOURS = np.array(
+    [(230, 25, 75), (60, 180, 75), (255, 225, 25), (0, 130, 200), (245, 130, 48), (145, 30, 180), (70, 240, 240),
+     (240, 50, 230), (210, 245, 60), (250, 190, 190), (0, 128, 128), (170, 110, 40)], np.uint8
+)
+_SHORT = {"battery_top": "top", "screw": "scr", "cable": "cab", "plate": "pla", "battery_module": "mod", "leaf_cell": "cell"}
+
+
+def write_plots(report: dict, ds: Dataset, out_dir: Path, stem: str) -> list[Path]:
+    import cv2
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    plots = report["_plots"]
+    paths = []
+    # grid: image | predicted instances with labels
+    tiles = []
+    for i, preds in plots["shown"]:
+        rgb = ds.rgb[i].copy()
+        over = rgb.copy()
+        for k, (ci, score, m) in enumerate(preds):
+            over[m] = (0.45 * over[m] + 0.55 * _COLOURS[k % len(_COLOURS)]).astype(np.uint8)
+        over = cv2.resize(over, (640, 480), interpolation=cv2.INTER_NEAREST)
+        for k, (ci, score, m) in enumerate(preds):
+            mu = m.astype(np.uint8)
+            cnts, _ = cv2.findContours(cv2.resize(mu, (640, 480), interpolation=cv2.INTER_NEAREST), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+            cv2.drawContours(over, cnts, -1, (255, 255, 255), 1)
+            vs, us = np.nonzero(m)
+            cv2.putText(over, f"{_SHORT[CLASSES[ci]]} {score:.2f}", (int(us.mean() * 2) - 20, int(vs.mean() * 2)), cv2.FONT_HERSHEY_SIMPLEX, 0.38, (255, 255, 255), 1, cv2.LINE_AA)
+        tiles.append(np.concatenate([cv2.resize(rgb, (640, 480)), over], 1))
+    if tiles:
+        cols = 2
+        while len(tiles) % cols:
+            tiles.append(np.zeros_like(tiles[0]))
+        grid = np.concatenate([np.concatenate(tiles[r:r + cols], 1) for r in range(0, len(tiles), cols)], 0)
+        p = out_dir / f"{stem}_predictions.png"
+        cv2.imwrite(str(p), cv2.cvtColor(grid, cv2.COLOR_RGB2BGR))
+        paths.append(p)
+    # precision-recall curves per class (score threshold swept)
+    fig, ax = plt.subplots(figsize=(6, 5))
+    for c, name in enumerate(CLASSES):
+        sc = sorted(plots["scored"][c], key=lambda t: -t[0])
+        n = plots["n_targets"][c]
+        if not sc or n == 0:
+            continue
+        tp = np.cumsum([t for _, t in sc])
+        fp = np.cumsum([not t for _, t in sc])
+        prec, rec = tp / np.maximum(1, tp + fp), tp / n
+        ap = float(np.sum(np.diff(np.concatenate([[0], rec])) * np.maximum.accumulate(prec[::-1])[::-1]))
+        ax.plot(rec, prec, label=f"{name} (AP {ap:.3f})")
+    ax.set_xlabel("recall")
+    ax.set_ylabel("precision")
+    ax.set_xlim(0, 1.02)
+    ax.set_ylim(0, 1.02)
+    ax.set_title(f"precision-recall at mask IoU >= {IOU_THRESHOLD}")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower left", fontsize=8)
+    p = out_dir / f"{stem}_pr_curves.png"
+    fig.tight_layout()
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    paths.append(p)
+    return paths
+
+
+def write_report(report: dict, path: Path, ds: Dataset | None = None) -> list[Path]:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    plots = write_plots(report, ds, path.parent, path.stem) if ds is not None else []
+    clean = {k: v for k, v in report.items() if not k.startswith("_")}
+    clean["plots"] = [p.name for p in plots]
+    path.write_text(json.dumps(clean, indent=2))
+    return plots

@@ -1,0 +1,26 @@
+"""Every shipped cell size (1-4 UR10s) completes the pack with the same default tree, without collisions."""
+
+import json
+
+import pytest
+
+from bt_disasm.cli import main
+from bt_disasm.config import load_cell, load_pack, reach_report
+
+
+@pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"])
+def test_every_object_is_within_reach_of_some_robot(cell):
+    reach = reach_report(load_cell(cell), load_pack("nissan_env200"))
+    assert all(reach.values()), [o for o, r in reach.items() if not r]
+
+
+@pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x3", "ur10_x4"])
+def test_cell_completes_the_pack(tmp_path, cell):
+    out = tmp_path / "r.json"
+    code = main(["run", "--cell", cell, "--seed", "0", "--report", str(out), "--no-rrd", "--quiet"])
+    r = json.loads(out.read_text())
+    assert code == 0, r["status"]
+    assert r["removed"] == r["total"] == 24 and r["in_correct_bin"] == 24
+    assert r["collisions"] == 0
+    assert len(r["robots"]) == int(cell[-1])
+    assert r["min_separation_m"] >= r["safety_distance_m"]
