@@ -163,7 +163,11 @@ def _cmd(args) -> int:
     seeds = list(range(args.seeds))
     speeds = [float(s) for s in args.speeds.split(",")]
     t0 = time.perf_counter()
-    results = run_bench(seeds, speeds, args.jobs, args.planner)
+    configs = CONFIGS
+    if args.robots:
+        keep = {int(x) for x in args.robots.split(",")}
+        configs = tuple(c for c in CONFIGS if c.tree == "paper_alternating" or int(c.cell[-1]) in keep)
+    results = run_bench(seeds, speeds, args.jobs, args.planner, configs)
     summary = summarize(results)
     print_summary(summary, console)
     out = Path(args.out)
@@ -180,5 +184,6 @@ def register(sub) -> None:
     b.add_argument("--speeds", default="1.0,0.1", help="velocity scalings, comma-separated")
     b.add_argument("--jobs", type=int, default=2, help="episodes in parallel")
     b.add_argument("--planner", default=None)
+    b.add_argument("--robots", default="", help="robot counts to run, e.g. 1,2 (default: 1,2,3,4)")
     b.add_argument("--out", default="runs/bench.json")
     b.set_defaults(func=_cmd)

@@ -83,7 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--pack", default="nissan_env200", help="pack file or shipped name (default: nissan_env200)")
     run.add_argument("--planner", default=None, help="OMPL planner by name (RRT, RRTConnect, RRTstar, PRM, BITstar, ...)")
     run.add_argument("--seed", type=int, default=0)
-    run.add_argument("--perception", choices=["oracle"], default=None)
+    run.add_argument("--perception", choices=["oracle", "learned"], default=None, help="oracle (segmentation buffer) or learned (the shipped torch model); default: the cell's")
     run.add_argument("--velocity-scaling", type=float, default=None)
     run.add_argument("--acceleration-scaling", type=float, default=None)
     run.add_argument("--time-limit", type=float, default=1200.0, help="sim-time limit in seconds")

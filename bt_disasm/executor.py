@@ -66,8 +66,8 @@ class Episode:
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
             self.cell = _replace(self.cell, perception=opts.perception)
-        if self.cell.perception != "oracle":
-            raise ValueError(f"perception '{self.cell.perception}' is not available yet (available: oracle)")
+        if self.cell.perception not in ("oracle", "learned"):
+            raise ValueError(f"perception '{self.cell.perception}' is unknown (available: oracle, learned)")
         py_trees.blackboard.Blackboard.clear()
         # build the tree first: a bad tree file must fail before any simulation starts
         self.robot_names = [r.name for r in self.cell.robots]
@@ -92,7 +92,7 @@ class Episode:
         # asymptotically optimal planners use their whole budget: bound them by validity checks, not wall
         # time, so the same seed gives the same plan on any machine
         ao = planner in ("RRTstar", "BITstar", "InformedRRTstar", "SORRTstar", "PRMstar", "AORRTC", "FMT", "BFMT")
-        popts = PlannerOptions(planner=planner, time_limit_s=5.0 if ao else 1.0, max_validity_checks=3000 if ao else None)
+        popts = PlannerOptions(planner=planner, time_limit_s=5.0 if ao else 0.5, attempts=2, max_validity_checks=3000 if ao else None)
         mopts = MotionOptions(
             planner=popts,
             velocity_scaling=opts.velocity_scaling or self.cell.velocity_scaling,
@@ -101,9 +101,13 @@ class Episode:
             safety_distance_m=self.cell.safety_distance_m,
         )
         motion = MotionService(w, scene, model, mopts, seed=opts.seed)
-        perception = OraclePerception(
-            {o.body: o.spec.object_class for o in w.objects.values()}, {r.body for r in w.robots.values()}
-        )
+        robot_bodies = {r.body for r in w.robots.values()}
+        if self.cell.perception == "learned":
+            from .perception.learned import LearnedPerception
+
+            perception = LearnedPerception(robot_bodies=robot_bodies, threads=1)
+        else:
+            perception = OraclePerception({o.body: o.spec.object_class for o in w.objects.values()}, robot_bodies)
         self.services = Services(
             world=w,
             cell=self.cell,

@@ -9,7 +9,6 @@ from __future__ import annotations
 import argparse
 import json
 import platform
-import time
 from pathlib import Path
 
 from rich.console import Console
@@ -78,7 +77,7 @@ def _train_cmd(args: argparse.Namespace) -> int:
     ds = _load(train_dir, err)
     if ds is None:
         return 2
-    topts = TrainOptions(seed=args.seed, width=args.width, steps=args.steps, batch=args.batch, lr=args.lr, threads=args.threads)
+    topts = TrainOptions(seed=args.seed, width=args.width, steps=args.steps, batch=args.batch, lr=args.lr, threads=args.threads, init=args.init)
     out = Path(args.out)
     log_path = Path(args.log) if args.log else out.with_name(out.stem + "_train_log.jsonl")
     log_path.parent.mkdir(parents=True, exist_ok=True)
@@ -103,8 +102,13 @@ def _train_cmd(args: argparse.Namespace) -> int:
         "loss_curve": [{"step": h["step"], "loss": round(h["loss"], 5)} for h in history[:: max(1, len(history) // 40)]],
         "software": {"torch": torch.__version__, "python": platform.python_version()},
         "reproduce": f"bt-disasm perception train --train-seed {args.train_seed} --train-count {args.train_count} "
-        f"--eval-seed {args.eval_seed} --eval-count {args.eval_count} --seed {args.seed} --steps {args.steps} --threads {args.threads}",
+        f"--eval-seed {args.eval_seed} --eval-count {args.eval_count} --seed {args.seed} --steps {args.steps} --lr {args.lr} --threads {args.threads}"
+        + (f" --init {args.init}" if args.init else ""),
     }
+    if args.init:  # fine-tuned: keep how the starting weights were made
+        from .learned.infer import load_record
+
+        record["initialised_from"] = load_record(Path(args.init))
     save_weights(net, out, record)
     eds = _load(eval_dir, err)
     if eds is not None:
@@ -115,7 +119,8 @@ def _train_cmd(args: argparse.Namespace) -> int:
         record["final_metrics"] = {k: v for k, v in report.items() if not k.startswith("_")}
         record["final_metrics"]["meets_targets"] = not meets_targets(report)
         save_weights(net, out, record)
-        write_report(report, out.with_name(out.stem + "_eval.json").parent / "eval" / "report.json", eds) if args.plots else None
+        if args.plots:
+            write_report(report, DATA_ROOT / "train_eval" / "report.json", eds)
         _print_report(console, record["final_metrics"])
     console.print(f"weights: {out} ({out.stat().st_size / 1e6:.2f} MB), record: {out.with_suffix('.json')}, log: {log_path}")
     return 0
@@ -134,7 +139,7 @@ def _print_report(console: Console, report: dict) -> None:
     g = report["grasp_error_mm"]
     console.print(
         f"grasp-point error: median {g['median']} mm, p95 {g['p95']} mm (n={g['n']}; oracle {g['oracle_median']} / {g['oracle_p95']} mm)   "
-        f"{report['ms_per_frame']} ms/frame (p95 {report['ms_per_frame_p95']})   load {report['load_s']} s"
+        f"{report['ms_per_frame']} ms/frame (p95 {report['ms_per_frame_p95']}; with detections {report.get('ms_per_frame_with_detections')})   load {report['load_s']} s"
     )
 
 
@@ -189,14 +194,15 @@ def register(sub) -> None:
     t.add_argument("--eval-seed", type=int, default=DEFAULT_EVAL_SEED)
     t.add_argument("--eval-count", type=int, default=DEFAULT_EVAL_COUNT)
     t.add_argument("--seed", type=int, default=0, help="training seed (init, crops)")
-    t.add_argument("--steps", type=int, default=3000)
+    t.add_argument("--steps", type=int, default=1800)
     t.add_argument("--batch", type=int, default=8)
     t.add_argument("--lr", type=float, default=3e-3)
     t.add_argument("--width", type=int, default=16)
-    t.add_argument("--threads", type=int, default=2)
+    t.add_argument("--init", default=None, help="start from these weights (fine-tuning) instead of a fresh model")
+    t.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on the shared 2-core machine)")
     t.add_argument("--out", default="assets/models/segnet_rgbd.pt")
     t.add_argument("--log", default=None, help="loss log (JSON lines; default next to the weights)")
-    t.add_argument("--plots", action="store_true", help="also write the eval report and plots next to the weights")
+    t.add_argument("--plots", action="store_true", help=f"also write the eval report and plots to {DATA_ROOT}/train_eval/")
     t.add_argument("--quiet", action="store_true")
     t.set_defaults(func=_train_cmd)
 
@@ -212,4 +218,4 @@ def register(sub) -> None:
     e.set_defaults(func=_eval_cmd)
 
 
-__all__ = ["register", "time"]
+__all__ = ["register"]

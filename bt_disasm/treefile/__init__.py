@@ -75,15 +75,24 @@ Rules:
 * **Names**: py_trees names nodes ``<parent names>.<name>`` (unnamed ones get a UUID) and needs them
   unique; two SubTrees with the same ``name`` side by side would share a namespace. Both are errors.
 
+* **bt_disasm's own nodes** (:mod:`.builtin_nodes`): ``SimTimeout(duration)``, py_trees' Timeout on the
+  sim clock, and ``Compare(value, op, expected)``, a blackboard condition written as data.
+* **Parameters**: a main tree's ``_ports`` can be overridden (``--set name=value``,
+  ``load_tree(..., overrides={...})``; ``Tree.name`` for another tree), see :mod:`.parameters`.
+* **Includes** are looked up relative to the including file, then in ``search_paths`` (``-I DIR``).
+
 ``.xml`` files are read as BehaviorTree.CPP v4 XML (``<include path=.../>`` supported) and get the
 same checks, with element positions; ``<TreeNodesModel>`` is ignored.
 
 API
 ---
 
-``parse_tree_file(path, robots) -> TreeDocument``, ``validate(doc, registry) -> [Diagnostic]``,
-``build_tree(doc, registry) -> Behaviour``, ``load_tree(path, robots, registry) -> Behaviour``,
-``to_xml(doc) -> str``.
+``parse_tree_file(path, robots, search_paths=()) -> TreeDocument``, ``validate(doc, registry) ->
+[Diagnostic]``, ``build_tree(doc, registry, overrides=None) -> Behaviour``, ``load_tree(path, robots,
+registry, overrides=None, search_paths=()) -> Behaviour``, ``to_xml(doc) -> str``. Around them:
+:mod:`.plugins` (the registry with entry-point and ``--plugin`` node types), :mod:`.catalogue` (the node
+list and Groot2's TreeNodesModel), :mod:`.render` (text/dot/svg views, run statistics) and
+:mod:`.commands` (``bt-disasm validate|show|nodes``). The user documentation is docs/trees.md.
 """
 
 from .build import build_tree, load_tree, to_xml

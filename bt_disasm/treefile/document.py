@@ -24,6 +24,7 @@ class SourceMap:
         self._nodes: dict[ET.Element, Location] = {}
         self._attrs: dict[tuple[ET.Element, str], Location] = {}
         self._generated: set[tuple[ET.Element, str]] = set()
+        self._invalid: set[tuple[ET.Element, str]] = set()
 
     def set_node(self, elem: ET.Element, loc: Location) -> None:
         """Record where *elem* was written."""
@@ -42,6 +43,14 @@ class SourceMap:
     def attr(self, elem: ET.Element, attr: str) -> Location:
         """Position of attribute *attr*, falling back to its element (XML input has no attribute positions)."""
         return self._attrs.get((elem, attr)) or self.node(elem)
+
+    def mark_invalid(self, elem: ET.Element, attr: str) -> None:
+        """Remember that *attr* was written but could not be read (already reported): it counts as set."""
+        self._invalid.add((elem, attr))
+
+    def is_written(self, elem: ET.Element, attr: str) -> bool:
+        """Whether the file sets *attr* on *elem*, validly or not (so "missing" would be a knock-on error)."""
+        return attr in elem.attrib or (elem, attr) in self._invalid
 
     def is_generated(self, elem: ET.Element, attr: str) -> bool:
         """Whether the loader added *attr* itself (e.g. ``robot`` on a ``PerRobot`` expansion)."""

@@ -109,6 +109,7 @@ def known_tags(registry: Mapping[str, Any]) -> list[str]:
     return [*registry, *BUILTIN_COMPOSITES, *BUILTIN_DECORATORS, "SubTree", "PerRobot"]
 
 
+@functools.lru_cache(maxsize=None)
 def constructor_params(cls: type) -> dict[str, Param]:
     """Keyword arguments of *cls*'s constructor, following ``**kwargs`` up the MRO.
 

@@ -78,11 +78,11 @@ class _DocumentLoader:
         """
         if os.path.isabs(target):
             return target
-        relative = os.path.join(base, target)
+        relative = os.path.normpath(os.path.join(base, target))
         if os.path.exists(relative):
             return relative
         for directory in self.search_paths:
-            candidate = os.path.join(directory, target)
+            candidate = os.path.normpath(os.path.join(directory, target))
             if os.path.exists(candidate):
                 return candidate
         return relative

@@ -15,6 +15,7 @@ from typing import Any
 
 import py_trees
 from py_trees.ports import PortsMixin
+from py_trees.ports_utils import strip_trailing_uuid4
 
 
 class GraphvizMissing(RuntimeError):
@@ -59,7 +60,7 @@ def label(node: py_trees.behaviour.Behaviour, ports: bool = True) -> str:
     if ports:
         parts += [f"{p}{b if b.startswith('=') else '→' + b}" for p, b in port_bindings(node).items()
                   if b != UNBOUND]  # ports left to their declared default
-    return f"{short_name(node)} [{' '.join(parts)}]"
+    return f"{strip_trailing_uuid4(short_name(node))} [{' '.join(parts)}]"  # unnamed nodes end in a UUID
 
 
 @dataclass
@@ -125,7 +126,7 @@ def dot_graph(root: py_trees.behaviour.Behaviour, full_names: bool = False) -> A
     for dot_node in graph.get_nodes():
         node = by_name.get(dot_node.get_name().strip('"'))
         if node is not None:
-            dot_node.set("label", f'"{short_name(node)}\\n{type(node).__name__}"')
+            dot_node.set("label", f'"{strip_trailing_uuid4(short_name(node))}\\n{type(node).__name__}"')
     return graph
 
 

@@ -7,6 +7,7 @@ Each check is a small method on :class:`_Validator`, so adding one means adding 
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from typing import Any
@@ -30,6 +31,7 @@ from .nodes import (
 )
 
 SUBTREE_OWN_ATTRIBUTES = ("ID", "name")
+SUBTREE_NAME_RE = re.compile(r"^[A-Za-z0-9_\-]+$")
 
 
 def validate(doc: TreeDocument, registry: Mapping[str, Any]) -> list[Diagnostic]:
@@ -228,6 +230,7 @@ class _Validator:
         spec = classify(elem.tag, self.registry)
         loc = self.doc.location(elem)
         children = list(elem)
+        self.check_name(elem, spec)
         if spec.problem:
             self.error(loc, spec.problem)
         elif spec.kind is NodeKind.UNKNOWN:
@@ -246,6 +249,19 @@ class _Validator:
         self.check_child_count(elem, spec, len(children))
         for child in children:
             self.check_node(child, bt)
+
+    def check_name(self, elem: ET.Element, spec: NodeSpec) -> None:
+        """Names are literal text: py_trees joins them into node paths and, for SubTrees, namespaces."""
+        name = elem.get("name")
+        if name is None or self.doc.source.is_generated(elem, "name"):
+            return
+        loc = self.doc.location(elem, "name")
+        if "{" in name or "}" in name:
+            self.error(loc, f"node names are literal text, '{name}' looks like a blackboard key",
+                       "names cannot come from the blackboard; write a plain name")
+        elif spec.kind is NodeKind.SUBTREE and not SUBTREE_NAME_RE.match(name):
+            self.error(loc, f"SubTree name '{name}' cannot be a blackboard namespace",
+                       "use letters, digits, '_' or '-' ('/' separates namespaces, '.' node names)")
 
     def check_child_count(self, elem: ET.Element, spec: NodeSpec, count: int) -> None:
         loc = self.doc.location(elem)
@@ -319,12 +335,15 @@ class _Validator:
                 self.error(loc, f"'{tag}' has no port or argument '{attr}'",
                            did_you_mean(attr, choices) or f"it has: {', '.join(choices)}")
         loc = self.doc.location(elem)
+        unknown = [a for a in elem.attrib if a not in inputs and a not in outputs and a not in params and a != "name"]
         for port, info in inputs.items():
-            if info.required and not info.has_default and port not in elem.attrib:
+            if info.required and not info.has_default and not self.doc.source.is_written(elem, port):
+                misspelt = did_you_mean(port, unknown)
                 self.error(loc, f"required input port '{port}' of '{tag}' is not set",
+                           f"is {misspelt[len('did you mean '):-1]} meant to be '{port}'?" if misspelt else
                            f"bind it to a key (`{port}: \"{{{port}}}\"`) or give a value")
         for param in params.values():
-            if param.required and param.name not in elem.attrib and param.name not in spec.bound:
+            if param.required and not self.doc.source.is_written(elem, param.name) and param.name not in spec.bound:
                 self.error(loc, f"'{tag}' needs the constructor argument '{param.name}'",
                            "set it as an attribute, or bind it with functools.partial in the registry")
 
@@ -369,7 +388,7 @@ class _Validator:
                            f"'{bt.get('ID')}'", "built-in node arguments must be constant when the tree is built: "
                            f"give a value, or declare '{value[1:-1]}' in the tree's _ports")
         for param in params.values():
-            if param.required and param.name not in elem.attrib:
+            if param.required and not self.doc.source.is_written(elem, param.name):
                 if takes_python_object(param.annotation):
                     self.error(self.doc.location(elem), f"'{tag}' needs a Python object for '{param.name}', "
                                "so it cannot be used in a tree file", "write a PortsMixin leaf instead")

@@ -110,9 +110,15 @@ class YamlReader:
     def read(self) -> FileContent:
         """Parse the file; YAML syntax errors are fatal, malformed nodes are not."""
         start = Location(self.path, 1, 1)
-        self._loader = _MarkedLoader(self.text)
         try:
+            self._loader = _MarkedLoader(self.text)  # checks the characters: may raise ReaderError
             top = self._loader.get_single_node()
+        except yaml.reader.ReaderError as e:
+            line = self.text.count("\n", 0, e.position) + 1
+            col = e.position - (self.text.rfind("\n", 0, e.position) + 1) + 1
+            return self.content.fail(Location(self.path, line, col),
+                                     f"YAML syntax error: character U+{e.character:04X} is not allowed in YAML",
+                                     "remove control characters from the file")
         except yaml.MarkedYAMLError as e:
             mark = e.problem_mark or e.context_mark
             loc = Location(self.path, mark.line + 1, mark.column + 1) if mark else start
@@ -281,10 +287,12 @@ class YamlReader:
         if not isinstance(value, ScalarNode):
             self._error(value, f"attribute '{name}' must be a single value, not a list or mapping",
                         "XML attributes are strings; ports take one value or a {key}")
+            self.source.mark_invalid(elem, name)
             return
         text = self._scalar_text(value)
         if text is None:
             self._error(value, f"attribute '{name}' has no value", "write '' for an empty string")
+            self.source.mark_invalid(elem, name)
             return
         elem.set(name, text)
         self.source.set_attr(elem, name, self._loc(key))

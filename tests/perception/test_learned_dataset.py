@@ -28,6 +28,8 @@ def test_labels_match_rendered_geometry(gen, samples):
         for o in s.objects:
             m = s.inst == o["id"]
             assert m.any()
+            if o["top"][2] > 0.2:
+                continue  # carried by the other arm, tilted: its highest point is not the top centre
             spec = gen.specs.get(o["name"])
             hh = spec.half_height if spec else 0.003
             # every labelled pixel lies on the object (world height between its bottom and top, noise allowed)
@@ -53,10 +55,9 @@ def test_labels_match_rendered_geometry(gen, samples):
 
 def test_precedence(gen, samples):
     for s in samples:
-        names = {o["name"] for o in s.objects}
-        if "Battery_Top" in names and not any(o["name"] == "Battery_Top" and o["top"][2] > 0.3 for o in s.objects):
-            # the cover on the pack hides everything under it
-            assert all(o["top"][2] > 0.13 or o["name"] == "Battery_Top" for o in s.objects)
+        cover = [o for o in s.objects if o["name"] == "Battery_Top"]
+        if cover and abs(cover[0]["top"][2] - 0.13) < 0.01:  # the cover on the pack hides everything
+            assert [o["name"] for o in s.objects] == ["Battery_Top"]
     # stacks are emptied top-down; a screw outlives nothing it holds
     for seed in range(40):
         rng = np.random.default_rng(seed)

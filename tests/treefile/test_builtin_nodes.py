@@ -4,7 +4,7 @@ import py_trees
 import pytest
 
 from bt_disasm.treefile import TreeFileError, load_tree
-from bt_disasm.treefile.builtin_nodes import BUILTIN_NODES, Comparison, Compare, SimTimeout, coerce_like
+from bt_disasm.treefile.builtin_nodes import BUILTIN_NODES, Compare, SimTimeout, coerce_like
 
 Status = py_trees.common.Status
 

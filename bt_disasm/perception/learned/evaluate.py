@@ -2,8 +2,8 @@
 error, time per frame, load time, and plots (prediction grid, precision-recall curves).
 
 What counts (the robot's view of the task): a ground-truth object is a *target* when the oracle, given its
-true mask, yields a detection (a usable top face; lower cells of a stack show only side faces and are not
-targets). A prediction counts when it yields a detection too. Predictions are matched greedily by score to
+true mask, yields a detection and no other visible object rests on it (lower cells of a stack show only side
+faces; with depth noise their slivers can pass ``detection_from_mask``, so they are excluded by geometry). A prediction counts when it yields a detection too. Predictions are matched greedily by score to
 targets of the same class at mask IoU >= 0.5; a prediction that matches only a non-target object (a side
 sliver) is ignored, anything else unmatched is a false positive. The grasp-point error is measured on
 matched targets whose true mask is not partial (not cut by the image border or an arm), against the true
@@ -20,6 +20,7 @@ from typing import Callable
 
 import numpy as np
 
+from bt_disasm.config import load_pack
 from bt_disasm.sim.camera import CameraImage
 
 from ..detection import detection_from_mask
@@ -42,6 +43,26 @@ def camera_image(ds: Dataset, i: int) -> CameraImage:
     return CameraImage(ds.rgb[i], ds.depth_m[i], seg, seg.copy(), ds.K, ds.T_world_cam[i], str(ds.camera[i]), 0.0)
 
 
+def _covered(name: str, top: np.ndarray, objs, specs) -> bool:
+    """Another visible object at least as large rests on this one (a lower cell of a stack): only side faces can show, so it is
+    not a target even when noisy depth lets its sliver pass ``detection_from_mask``."""
+    a = specs.get(name)
+    if a is None:
+        return False
+    ax, ay = a.footprint
+    for _iid, _ci, btop, bname in objs:
+        b = specs.get(bname)
+        if b is None or bname == name:
+            continue
+        bx, by = b.footprint
+        if bx < 0.9 * ax or by < 0.9 * ay:
+            continue  # a smaller object on top (a screw on a cable) leaves the top face visible
+        bottom = btop[2] - 2 * b.half_height
+        if abs(bottom - top[2]) < 0.003 and abs(btop[0] - top[0]) < (ax + bx) / 2 and abs(btop[1] - top[1]) < (ay + by) / 2:
+            return True
+    return False
+
+
 def _iou(a: np.ndarray, b: np.ndarray) -> float:
     inter = np.count_nonzero(a & b)
     return inter / max(1, np.count_nonzero(a | b))
@@ -59,25 +80,28 @@ def evaluate(
     scored: dict[int, list[tuple[float, bool]]] = {c: [] for c in range(C)}  # (score, is_tp) for PR curves
     n_targets = np.zeros(C, int)
     grasp_err, oracle_err = [], []
-    times = []
+    times, seg_times = [], []
     shown = []
     perception.robot_bodies = {FAKE_ROBOT_BODY}
+    specs = {o.name: o for o in load_pack(ds.meta.get("options", {}).get("pack", "nissan_env200")).objects}
     thr = perception.score_threshold
     for i in range(len(ds)):
         img = camera_image(ds, i)
         blocked = ds.inst[i] == ROBOT_ID
         # ground truth targets
         targets, ignored = [], []
-        for iid, ci, top, _name in ds.objects(i):
+        objs = list(ds.objects(i))
+        for iid, ci, top, name in objs:
             m = ds.inst[i] == iid
             det = detection_from_mask(m, img.depth_m, img.K, img.T_world_cam, CLASSES[ci], 1.0, img.robot, blocked)
-            if det is None:
+            if det is None or _covered(name, top, objs, specs):
                 ignored.append((ci, m))
             else:
                 targets.append((ci, m, top, det))
         # predictions (timed like the loop: segmentation + detections)
         t = time.perf_counter()
         insts = perception.segment(img)
+        seg_times.append(time.perf_counter() - t)
         preds: list[_Pred] = []
         for inst in insts:
             det = detection_from_mask(inst.mask, img.depth_m, img.K, img.T_world_cam, CLASSES[inst.class_index], inst.score, img.robot, blocked)
@@ -134,6 +158,7 @@ def evaluate(
     ge = np.array(grasp_err) * 1000
     oe = np.array(oracle_err) * 1000
     ms = np.array(times) * 1000
+    seg_ms = np.array(seg_times) * 1000
     report = {
         "images": len(ds),
         "dataset_seed": ds.meta.get("seed"),
@@ -147,9 +172,12 @@ def evaluate(
             "oracle_median": round(float(np.median(oe)), 3) if len(oe) else None,
             "oracle_p95": round(float(np.percentile(oe, 95)), 3) if len(oe) else None,
         },
-        "ms_per_frame": round(float(np.median(ms)), 2),
-        "ms_per_frame_mean": round(float(ms.mean()), 2),
-        "ms_per_frame_p95": round(float(np.percentile(ms, 95)), 2),
+        # image -> instance masks (the model's work), median over frames
+        "ms_per_frame": round(float(np.median(seg_ms)), 2),
+        "ms_per_frame_p95": round(float(np.percentile(seg_ms, 95)), 2),
+        # ... plus detection_from_mask on every instance (the path the oracle shares)
+        "ms_per_frame_with_detections": round(float(np.median(ms)), 2),
+        "ms_per_frame_with_detections_p95": round(float(np.percentile(ms, 95)), 2),
         "load_s": round(float(getattr(perception, "load_s", float("nan"))), 3),
         "_plots": {"shown": shown, "scored": scored, "n_targets": n_targets.tolist()},
     }

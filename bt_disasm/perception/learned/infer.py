@@ -54,10 +54,13 @@ def build_model(weights: str | Path | None = None, state: dict | None = None) ->
     return net.eval(), record
 
 
-def instances_from_output(cls_map: np.ndarray, boundary: np.ndarray, probs: np.ndarray | None = None) -> list[Instance]:
+def instances_from_output(
+    cls_map: np.ndarray, boundary: np.ndarray, probs: np.ndarray | None = None, logits: np.ndarray | None = None
+) -> list[Instance]:
     """Group a class map (H, W uint8, 0 = background) into instances using the same-class boundary mask.
 
-    ``probs`` (1 + C, H, W) gives each instance's score (mean class probability over its mask)."""
+    ``probs`` (1 + C, H, W) or ``logits`` (same shape; softmax taken over the instance's pixels only) give each
+    instance's score: the mean probability of its class over its mask."""
     out: list[Instance] = []
     kernel = np.ones((3, 3), np.uint8)
     for c in np.unique(cls_map):
@@ -87,7 +90,14 @@ def instances_from_output(cls_map: np.ndarray, boundary: np.ndarray, probs: np.n
             sub = lab == i
             full = np.zeros(mask.shape, bool)
             full[y0:y1, x0:x1] = sub
-            score = float(probs[c, y0:y1, x0:x1][sub].mean()) if probs is not None else 1.0
+            if probs is not None:
+                score = float(probs[c, y0:y1, x0:x1][sub].mean())
+            elif logits is not None:
+                lg = logits[:, y0:y1, x0:x1][:, sub]
+                e = np.exp(lg - lg.max(0, keepdims=True))
+                score = float((e[c] / e.sum(0)).mean())
+            else:
+                score = 1.0
             out.append(Instance(int(c) - 1, full, score))
     return out
 
@@ -119,6 +129,7 @@ class LearnedPerception:
         net, self.record = build_model(weights)
         self.classes = tuple(self.record.get("classes", CLASSES))
         net = net.to(memory_format=torch.channels_last)
+        self._eager, self._traced_hw = net, tuple(image_size)
         with torch.inference_mode():
             example = torch.zeros(1, 5, *image_size).contiguous(memory_format=torch.channels_last)
             self.net = torch.jit.freeze(torch.jit.trace(net, example))
@@ -129,12 +140,12 @@ class LearnedPerception:
         x = torch.from_numpy(make_input(image.rgb, image.depth_m, image.K, image.T_world_cam))[None]
         x = x.contiguous(memory_format=torch.channels_last)
         with torch.inference_mode():
-            y = self.net(x)[0]
-            probs = torch.softmax(y[:-1], 0)
-            cls_map = probs.argmax(0).to(torch.uint8).numpy()
+            net = self.net if tuple(x.shape[-2:]) == self._traced_hw else self._eager  # traced for one size
+            y = net(x)[0].contiguous()
+            cls_map = y[:-1].argmax(0).to(torch.uint8).numpy()
             boundary = (y[-1] > 0).numpy()
-            probs = probs.numpy()
-        return instances_from_output(cls_map, boundary, probs)
+            logits = y[:-1].numpy()
+        return instances_from_output(cls_map, boundary, logits=logits)
 
     def detect(self, image: CameraImage) -> list[Detection]:
         blocked = np.isin(image.seg_body, list(self.robot_bodies)) if self.robot_bodies else None

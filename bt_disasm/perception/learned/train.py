@@ -28,7 +28,7 @@ BOUNDARY_RADIUS = 2  # px: the band either side of a same-class contact the net 
 class TrainOptions:
     seed: int = 0
     width: int = 16
-    steps: int = 3000
+    steps: int = 1800
     batch: int = 8
     crop_hw: tuple[int, int] = (160, 224)
     lr: float = 3e-3
@@ -36,6 +36,7 @@ class TrainOptions:
     boundary_weight: float = 1.0
     threads: int = 1
     log_every: int = 25
+    init: str | None = None  # weights to start from (fine-tuning); None = fresh
 
 
 def boundary_target(inst: np.ndarray, cls_map: np.ndarray, radius: int = BOUNDARY_RADIUS) -> np.ndarray:
@@ -80,13 +81,16 @@ class Batches:
         H, W = ds.rgb.shape[1:3]
         xs, ys, bs = [], [], []
         for i in rng.integers(0, len(ds), o.batch):
-            rgb = ds.rgb[i].astype(np.float32)
-            rgb = rgb * rng.uniform(0.8, 1.2) + rng.uniform(-20, 20) + rng.normal(0, rng.uniform(0, 4), rgb.shape)
-            rgb = np.clip(rgb, 0, 255)
-            x = make_input(rgb, ds.depth_m[i], ds.K, ds.T_world_cam[i])
             y0, x0 = int(rng.integers(0, H - ch + 1)), int(rng.integers(0, W - cw + 1))
             sl = (slice(y0, y0 + ch), slice(x0, x0 + cw))
-            x, c, b = x[:, sl[0], sl[1]], self.cls[i][sl], self.bnd[i][sl]
+            rgb = ds.rgb[i][sl].astype(np.float32)
+            rgb = rgb * rng.uniform(0.8, 1.2) + rng.uniform(-20, 20) + rng.normal(0, rng.uniform(0, 4), rgb.shape)
+            rgb = np.clip(rgb, 0, 255)
+            K = ds.K.copy()  # the crop's intrinsics: principal point shifted
+            K[0, 2] -= x0
+            K[1, 2] -= y0
+            x = make_input(rgb, ds.depth_m[i][sl], K, ds.T_world_cam[i])
+            c, b = self.cls[i][sl], self.bnd[i][sl]
             if rng.random() < 0.5:
                 x, c, b = x[:, :, ::-1], c[:, ::-1], b[:, ::-1]
             xs.append(np.ascontiguousarray(x))
@@ -114,7 +118,12 @@ def train(
     torch.set_num_threads(opts.threads)
     cls, bnd = prepare_targets(ds)
     weights = class_weights(cls)
-    net = SegNet(opts.width)
+    if opts.init:
+        from .infer import build_model
+
+        net, _ = build_model(opts.init)
+    else:
+        net = SegNet(opts.width)
     opt = torch.optim.AdamW(net.parameters(), lr=opts.lr, weight_decay=opts.weight_decay)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=opts.lr, total_steps=opts.steps, pct_start=0.1)
     batches = Batches(ds, cls, bnd, opts)
@@ -132,7 +141,7 @@ def train(
             loss.backward()
             opt.step()
             sched.step()
-            run["loss"] += float(loss)
+            run["loss"] += float(loss.detach())
             run["ce"] += parts["ce"]
             run["boundary"] += parts["boundary"]
             run["n"] += 1

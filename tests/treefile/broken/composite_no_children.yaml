@@ -1,0 +1,3 @@
+trees:
+  Main:
+    Selector: {memory: true}  # error: composite 'Selector' has no children

@@ -1,0 +1,1 @@
+# error: the tree file is empty

@@ -1,0 +1,4 @@
+include: [lib/no_such_file.yaml]  # error: cannot read
+trees:
+  Main:
+    WaitSim: {seconds: 1}

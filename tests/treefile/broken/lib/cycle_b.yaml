@@ -1,0 +1,4 @@
+include: [../include_cycle.yaml]
+trees:
+  B:
+    WaitSim: {seconds: 1}

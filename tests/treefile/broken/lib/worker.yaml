@@ -1,0 +1,3 @@
+trees:
+  Worker:
+    WaitSim: {seconds: 3}

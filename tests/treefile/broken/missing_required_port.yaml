@@ -1,0 +1,5 @@
+trees:
+  Main:
+    Sequence:
+      children:
+        - Drop: {robot: ur10_1}  # error: required input port 'target' of 'Drop' is not set

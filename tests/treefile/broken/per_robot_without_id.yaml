@@ -1,0 +1,5 @@
+trees:
+  Main:
+    Parallel:
+      children:
+        - PerRobot: {zones: ""}  # error: PerRobot needs `ID`

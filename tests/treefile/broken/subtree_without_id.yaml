@@ -1,0 +1,3 @@
+trees:
+  Main:
+    SubTree: {name: w}  # error: a SubTree needs an ID

@@ -1,0 +1,1 @@
+- trees  # error: the top level of a tree file must be a mapping

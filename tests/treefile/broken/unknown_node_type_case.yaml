@@ -1,0 +1,5 @@
+trees:
+  Main:
+    Sequence:
+      children:
+        - perceive: {robot: ur10_1}  # error: unknown node type 'perceive' (hint: did you mean 'Perceive'?)
