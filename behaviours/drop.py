@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import py_trees
+from py_trees.ports import PortInformation
 
 from bt_disasm.worldmodel import TrackState
 
@@ -10,10 +11,22 @@ from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
 
 
 class Drop(DisasmBehaviour):
-    INPUT_PORTS = {"robot": ROBOT_PORT, "target": TARGET_IN}
+    """Releases, then stays still for ``settle_s`` of sim time (the vacuum vents and the object falls clear
+    of the cup before the arm moves on)."""
+
+    INPUT_PORTS = {
+        "robot": ROBOT_PORT,
+        "target": TARGET_IN,
+        "settle_s": PortInformation(data_type=float, required=False, default_value=0.4, description="wait after release"),
+    }
     OUTPUT_PORTS = {}
 
+    def initialise(self) -> None:
+        self._until = None
+
     def update(self) -> py_trees.common.Status:
+        if self._until is not None:
+            return py_trees.common.Status.SUCCESS if self.now >= self._until else py_trees.common.Status.RUNNING
         sv, robot = self.sv, self.robot
         name = sv.grippers[robot].release()
         if name is None:
@@ -28,4 +41,5 @@ class Drop(DisasmBehaviour):
         if rec is not None:
             rec.t_drop = self.now
         sv.log("INFO", f"{robot} dropped {name}")
-        return py_trees.common.Status.SUCCESS
+        self._until = self.now + self.get_input("settle_s")
+        return py_trees.common.Status.RUNNING

@@ -9,6 +9,8 @@ from .base import ROBOT_PORT, DisasmBehaviour
 
 
 class Perceive(DisasmBehaviour):
+    """Render this robot's camera, detect objects (oracle or learned) and fuse them into ``/objects``."""
+
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}
 

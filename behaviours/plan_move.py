@@ -28,6 +28,9 @@ def stack_bodies(sv, track) -> frozenset[int]:
 
 
 class PlanMove(DisasmBehaviour):
+    """Move to ``goal`` (pregrasp over the target, drop over its bin, home): IK, OMPL, timing, conflict-checked
+    commitment; RUNNING until the arm arrives, FAILURE if no motion can be found or a protective stop hits."""
+
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
         "goal": PortInformation(data_type=str, required=True, description="pregrasp | drop | home"),
@@ -76,8 +79,11 @@ class PlanMove(DisasmBehaviour):
             b = sv.cell.bin_for(robot, tr.object_class)
             # release low over the bin (the cell's clearance above its walls) so nothing bounces out
             point = np.array([b.center[0], b.center[1], b.size[2] + sv.cell.drop_clearance_m])
-            yaw = 0.0 if b.size[0] >= b.size[1] else np.pi / 2
-            return motion.ik_goal(robot, motion.tool_poses_down(robot, point, yaw), q_ref)
+            # turn the tool so the object's long side lies along the bin's long side
+            bin_long = 0.0 if b.size[0] >= b.size[1] else np.pi / 2
+            yaw = bin_long if tr.grasp_tool_yaw is None else bin_long - (tr.long_axis_yaw - tr.grasp_tool_yaw)
+            poses = motion.tool_poses_down(robot, point, yaw)
+            return motion.ik_goal(robot, [poses[0], poses[2]], q_ref)  # aligned, or turned half a turn
         raise MotionError(f"unknown goal '{goal}' (goals: {', '.join(GOALS)})")
 
     def _plan(self):

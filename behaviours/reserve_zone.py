@@ -11,6 +11,8 @@ from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
 
 
 class ReserveZone(DisasmBehaviour):
+    """Claim the target (FAILURE if another robot has it) and the listed zones (RUNNING while they are taken)."""
+
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
         "target": TARGET_IN,

@@ -44,6 +44,8 @@ class WorkRemains(DisasmBehaviour):
     """SUCCESS while objects are known and not removed, or while another robot still moves (it may uncover
     more); FAILURE when the pack looks empty and every arm is at rest."""
 
+    BT_NODE_KIND = "Condition"
+
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}
 
@@ -59,6 +61,8 @@ class WorkRemains(DisasmBehaviour):
 
 class Holding(DisasmBehaviour):
     """SUCCESS while this robot's gripper holds an object (so a failed cycle can still put it in a bin)."""
+
+    BT_NODE_KIND = "Condition"
 
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}

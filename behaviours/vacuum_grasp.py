@@ -20,6 +20,8 @@ HOVER_M = 0.002  # stop this far above the perceived surface: the cup seals with
 
 
 class VacuumGrasp(DisasmBehaviour):
+    """Descend onto the target, attach it by suction on contact, lift it clear of the tray and twist."""
+
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
         "target": TARGET_IN,
@@ -87,6 +89,8 @@ class VacuumGrasp(DisasmBehaviour):
                 return self.fail("no contact at the suction cup")
             tr = self._track
             tr.object_name = touched
+            T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
+            tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
             sv.model.set_state(tr.id, TrackState.GRASPED, robot)
             rec = sv.current.get(robot)
             if rec is not None:

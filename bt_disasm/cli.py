@@ -18,10 +18,20 @@ def _run(args: argparse.Namespace) -> int:
     from .executor import Episode, RunOptions
     from .report import print_report
     from .treefile import TreeFileError
+    from .treefile.parameters import parse_assignments
+    from .treefile.plugins import PluginError
 
     console = Console(stderr=False, width=None if sys.stdout.isatty() else 120)
     err = Console(stderr=True)
+    try:
+        overrides = parse_assignments(args.set or [])
+    except ValueError as e:
+        err.print(f"error: {e}", style="red", markup=False)
+        return 2
     opts = RunOptions(
+        overrides=overrides,
+        plugins=tuple(args.plugin or ()),
+        include_paths=tuple(args.include_path or ()),
         tree=args.tree,
         cell=args.cell,
         pack=args.pack,
@@ -59,8 +69,8 @@ def _run(args: argparse.Namespace) -> int:
                 report = episode.run()
             finally:
                 episode.close()
-    except (TreeFileError, ConfigError, FileNotFoundError) as e:
-        err.print(f"[red]{e}[/red]")
+    except (TreeFileError, ConfigError, FileNotFoundError, PluginError) as e:
+        err.print(str(e), style="red", markup=False, highlight=False)
         return 2
     if not args.quiet:
         print_report(report, console)
@@ -92,6 +102,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-rrd", action="store_true", help="do not record")
     run.add_argument("--gui", action="store_true", help="PyBullet GUI (needs a display)")
     run.add_argument("--quiet", action="store_true")
+    run.add_argument("--set", action="append", metavar="NAME=VALUE", help="tree parameter (a main-tree _ports entry, or Tree.name)")
+    run.add_argument("--plugin", action="append", metavar="MODULE", help="import extra behaviour node types from MODULE")
+    run.add_argument("-I", "--include-path", action="append", metavar="DIR", help="search path for tree includes")
     run.set_defaults(func=_run)
     # other command groups live in their own modules; each adds its sub-commands here
     for module in ("bt_disasm.treefile.commands", "bt_disasm.perception.commands", "bt_disasm.bench"):

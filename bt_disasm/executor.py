@@ -45,6 +45,9 @@ class RunOptions:
     rrd: Path | None = None
     gui: bool = False
     camera_every: int = 1
+    overrides: dict[str, str] = field(default_factory=dict)  # tree parameters (--set name=value)
+    plugins: tuple[str, ...] = ()  # extra behaviour modules (--plugin)
+    include_paths: tuple[str, ...] = ()
 
 
 @dataclass
@@ -71,7 +74,10 @@ class Episode:
         py_trees.blackboard.Blackboard.clear()
         # build the tree first: a bad tree file must fail before any simulation starts
         self.robot_names = [r.name for r in self.cell.robots]
-        root = load_tree(self.tree_file, self.robot_names, _behaviours.registry())
+        from .treefile.plugins import extended_registry
+
+        registry = extended_registry(plugins=opts.plugins)
+        root = load_tree(self.tree_file, self.robot_names, registry, overrides=opts.overrides, search_paths=opts.include_paths)
         self.tree = py_trees.trees.BehaviourTree(root)
 
         from .sim.camera import RGBDCamera

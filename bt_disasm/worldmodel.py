@@ -45,6 +45,12 @@ class Track:
     cameras: set[str] = field(default_factory=set)
     # filled by the gripper when it takes the object (the simulator's name, for the report only)
     object_name: str | None = None
+    grasp_tool_yaw: float | None = None  # tool yaw when it was picked: how the object hangs from the cup
+
+    @property
+    def long_axis_yaw(self) -> float:
+        cx, cy, sx, sy, yaw = self.footprint
+        return yaw if sx >= sy else yaw + math.pi / 2
 
     @property
     def label(self) -> str:
