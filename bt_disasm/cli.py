@@ -65,6 +65,12 @@ def _run(args: argparse.Namespace) -> int:
                     progress.update(task, total=info.total, completed=info.removed, info=f"{info.removed}/{info.total} removed · sim {info.sim_time:6.1f} s")
 
             episode = Episode(opts, on_tick)
+            stats = None
+            if args.show_tree:
+                from .treefile.render import RunStats
+
+                stats = RunStats()
+                episode.tree.visitors.append(stats)
             try:
                 report = episode.run()
             finally:
@@ -74,6 +80,10 @@ def _run(args: argparse.Namespace) -> int:
         return 2
     if not args.quiet:
         print_report(report, console)
+    if stats is not None:
+        from .treefile.render import text_tree
+
+        console.print(text_tree(episode.tree.root, stats=stats), markup=False, highlight=False)
     out = Path(args.report)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(report, indent=2))
@@ -102,6 +112,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--no-rrd", action="store_true", help="do not record")
     run.add_argument("--gui", action="store_true", help="PyBullet GUI (needs a display)")
     run.add_argument("--quiet", action="store_true")
+    run.add_argument("--show-tree", action="store_true", help="after the run, print the tree with each node's final status and tick count")
     run.add_argument("--set", action="append", metavar="NAME=VALUE", help="tree parameter (a main-tree _ports entry, or Tree.name)")
     run.add_argument("--plugin", action="append", metavar="MODULE", help="import extra behaviour node types from MODULE")
     run.add_argument("-I", "--include-path", action="append", metavar="DIR", help="search path for tree includes")

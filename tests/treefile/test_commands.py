@@ -226,3 +226,12 @@ def test_run_stats_show_status_and_tick_counts(tmp_path):
     assert "wait [Running]  RUNNING ×3" in text
     with pytest.raises(TreeFileError):
         load_tree(path, ["ur10_1"], extended_registry(), overrides={"nope": "1"})
+
+
+@pytest.mark.skipif(__import__("shutil").which("dot") is None, reason="graphviz's dot is not installed (make installs it where it can)")
+@pytest.mark.parametrize("fmt,magic", [("svg", b"<svg"), ("png", b"\x89PNG")])
+def test_show_renders_images_with_graphviz(tmp_path, capsys, fmt, magic):
+    out = tmp_path / f"t.{fmt}"
+    code, _, err = run_cli(capsys, "show", SHIPPED[0], "--format", fmt, "-o", str(out))
+    assert code == 0, err
+    assert magic in out.read_bytes()[:400]
