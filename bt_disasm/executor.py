@@ -7,7 +7,6 @@ time and is not charged to sim time.
 
 from __future__ import annotations
 
-import math
 import time
 import uuid
 from dataclasses import dataclass, field
@@ -17,7 +16,7 @@ from typing import Callable
 import numpy as np
 import py_trees
 
-from . import behaviours as _behaviours  # noqa: F401  (registers the node types)
+from . import behaviours as _behaviours  # noqa: F401  (importing registers the node types)
 from .config import CellConfig, PackConfig, load_cell, load_pack
 from .monitor import SafetyMonitor
 from .perception.oracle import OraclePerception

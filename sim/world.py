@@ -10,7 +10,6 @@ bin, then freeze again once settled: a resting pack costs nothing to simulate an
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
-from bt_disasm.sim.kinematics import ArmKinematics, matrix_from_quat, quat_from_matrix, rot_z
+from bt_disasm.sim.kinematics import ArmKinematics, quat_from_matrix, rot_z
 from bt_disasm.sim.world import Box, create_static_boxes, load_arm
 from bt_disasm.worldmodel import Track, WorldModel
 

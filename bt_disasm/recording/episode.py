@@ -10,9 +10,8 @@ import json
 from pathlib import Path
 
 import numpy as np
-import py_trees
 
-from bt_disasm.sim.kinematics import quat_from_matrix, rot_z
+from bt_disasm.sim.kinematics import quat_from_matrix
 from bt_disasm.sim.urdf import LINK_SHAPES
 
 from .recorder import CameraFrame, Detection2D, Geometry, Recorder
