@@ -58,10 +58,7 @@ class EpisodeRecorder:
         self._n_events = 0
         self._n_res = 0
         self._n_paths = 0
-        self._seg_lut: dict[int, int] = {o.body: self.class_ids.get(o.spec.object_class, 0) for o in w.objects.values()}
-        for r in w.robots.values():
-            self._seg_lut[r.body] = self.robot_id
-        self._seg_lut[w.static_body] = self.fixture_id
+        self._robot_bodies = [r.body for r in w.robots.values()]
 
     def _node_path(self, node) -> str:
         return node.name.removeprefix("robots.").replace(".", "/")
@@ -82,9 +79,12 @@ class EpisodeRecorder:
                 rec.log_status_change(tick, t, self._node_path(node), old, new)
                 self._statuses[node.name] = new
         for robot, (image, dets) in list(sv.last_frames.items()):
+            # what perception *found* (oracle or learned masks), over the arms (known from proprioception)
             seg = np.zeros(image.seg_body.shape, np.int32)
-            for body, cid in self._seg_lut.items():
-                seg[image.seg_body == body] = cid
+            seg[np.isin(image.seg_body, self._robot_bodies)] = self.robot_id
+            for d in dets:
+                if d.mask is not None:
+                    seg[d.mask] = self.class_ids.get(d.object_class, 0)
             R, tr = image.T_world_cam[:3, :3], image.T_world_cam[:3, 3]
             frame = CameraFrame(
                 rgb=image.rgb,
