@@ -381,7 +381,7 @@ class _Validator:
                 self.error(loc, f"argument '{attr}' of '{tag}' needs a Python object, which a tree file cannot give")
             elif kind is False:
                 self._literal(value, params[attr].annotation, loc, f"argument '{attr}' of '{tag}'")
-            elif kind is True and value[1:-1] not in bt.attrib:
+            elif kind is True and (value[1:-1] not in bt.attrib or value[1:-1] in SUBTREE_OWN_ATTRIBUTES):
                 # py_trees resolves such a key while building, so it must be a port of the enclosing tree
                 # (whose value, default or passed in by the SubTree, is a constant).
                 self.error(loc, f"argument '{attr}' of '{tag}' is the key '{value}', which is not a port of tree "

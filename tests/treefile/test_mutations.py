@@ -94,7 +94,8 @@ def workdir():
         yield Path(d)
 
 
-def check_loads_or_reports(path: Path) -> None:
+def check_loads_or_reports(path: Path) -> str:
+    """"built" or "rejected"; anything else escaping the loader fails the test."""
     py_trees.blackboard.Blackboard.clear()
     try:
         root = load_tree(path, ROBOTS, REGISTRY)
@@ -105,17 +106,18 @@ def check_loads_or_reports(path: Path) -> None:
             assert os.path.exists(d.file), f"diagnostic without a real file: {d}"
             assert d.line >= 1 and d.col >= 1, f"diagnostic without a position: {d}"
             assert "py_trees could not build" not in d.message, f"validation missed a problem: {d}"
-    else:
-        assert isinstance(root, py_trees.behaviour.Behaviour)
-        event("built")
+        return "rejected"
+    assert isinstance(root, py_trees.behaviour.Behaviour)
+    event("built")
+    return "built"
 
 
-def _run(workdir: Path, name: str, text: str) -> None:
+def _run(workdir: Path, name: str, text: str) -> str:
     target = workdir / name
     original = (SEEDS / name).read_text()
     target.write_text(text, encoding="utf-8", errors="surrogateescape")
     try:
-        check_loads_or_reports(workdir / ("main.xml" if name == "main.xml" else "main.yaml"))
+        return check_loads_or_reports(workdir / ("main.xml" if name == "main.xml" else "main.yaml"))
     finally:
         target.write_text(original)
 
@@ -127,22 +129,22 @@ PROFILE = settings(max_examples=700, deadline=None, database=None, derandomize=T
 @PROFILE
 @given(text=mutated((SEEDS / "main.yaml").read_text()))
 def test_mutated_yaml_main_file(workdir, text):
-    _run(workdir, "main.yaml", text)
+    assert _run(workdir, "main.yaml", text) in ("built", "rejected")
 
 
 @PROFILE
 @given(text=mutated((SEEDS / "library.yaml").read_text()))
 def test_mutated_included_yaml_file(workdir, text):
-    _run(workdir, "library.yaml", text)
+    assert _run(workdir, "library.yaml", text) in ("built", "rejected")
 
 
 @PROFILE
 @given(text=mutated((SEEDS / "main.xml").read_text()))
 def test_mutated_xml_file(workdir, text):
-    _run(workdir, "main.xml", text)
+    assert _run(workdir, "main.xml", text) in ("built", "rejected")
 
 
 @pytest.mark.parametrize("name", ["main.yaml", "main.xml"])
 def test_seeds_are_valid(name):
     py_trees.blackboard.Blackboard.clear()
-    load_tree(SEEDS / name, ROBOTS, REGISTRY)
+    assert isinstance(load_tree(SEEDS / name, ROBOTS, REGISTRY), py_trees.behaviour.Behaviour)
