@@ -3,8 +3,6 @@ commitment, then execution over ticks in sim time (RUNNING until the arm arrives
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
@@ -94,14 +92,7 @@ class PlanMove(DisasmBehaviour):
         goal_q = self._goal_q(goal)
         if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
             return None
-        planner = self.get_input("planner")
-        saved = motion.opts.planner
-        if planner:
-            motion.opts.planner = dataclasses.replace(saved, planner=planner)
-        try:
-            traj = motion.plan_to(robot, goal_q, goal)
-        finally:
-            motion.opts.planner = saved
+        traj = motion.plan_to(robot, goal_q, goal, planner=self.get_input("planner") or None)
         return motion.commit(robot, traj, goal)
 
     def update(self) -> py_trees.common.Status:

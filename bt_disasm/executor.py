@@ -7,6 +7,7 @@ time and is not charged to sim time.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 import uuid
 from dataclasses import dataclass, field
@@ -67,7 +68,7 @@ class Episode:
         self.pack: PackConfig = load_pack(opts.pack)
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
-            self.cell = _replace(self.cell, perception=opts.perception)
+            self.cell = dataclasses.replace(self.cell, perception=opts.perception)
         if self.cell.perception not in ("oracle", "learned"):
             raise ValueError(f"perception '{self.cell.perception}' is unknown (available: oracle, learned)")
         py_trees.blackboard.Blackboard.clear()
@@ -217,6 +218,9 @@ class Episode:
         for spec in self.pack.objects:
             rec = by_name.get(spec.name)
             in_bin = self.object_in_bin(spec.name)
+            done = rec is not None and rec.t_drop is not None
+            # a removal ends when the robot is home again (or at the drop, if the run ended before that)
+            t_end = (rec.t_end if rec.t_end is not None else rec.t_drop) if done else None
             objects.append(
                 {
                     "name": spec.name,
@@ -224,9 +228,9 @@ class Episode:
                     "robot": rec.robot if rec else None,
                     "t_start": _r(rec.t_start) if rec else None,
                     "t_grasp": _r(rec.t_grasp) if rec and rec.t_grasp is not None else None,
-                    "t_drop": _r(rec.t_drop) if rec and rec.t_drop is not None else None,
-                    "t_end": _r(rec.t_end if rec.t_end is not None else rec.t_drop) if rec and rec.t_drop is not None else None,
-                    "removal_time_s": _r((rec.t_end if rec.t_end is not None else rec.t_drop) - rec.t_start) if rec and rec.t_drop is not None else None,
+                    "t_drop": _r(rec.t_drop) if done else None,
+                    "t_end": _r(t_end) if done else None,
+                    "removal_time_s": _r(t_end - rec.t_start) if done else None,
                     "path_length_m": _r(rec.path_length_m) if rec else None,
                     "bin": in_bin,
                     "in_correct_bin": bool(in_bin and bins[in_bin].object_class == spec.object_class),
@@ -284,12 +288,6 @@ class Episode:
 
 def _r(x: float, nd: int = 3) -> float:
     return float(round(float(x), nd))
-
-
-def _replace(cfg, **kw):
-    import dataclasses
-
-    return dataclasses.replace(cfg, **kw)
 
 
 def run_episode(opts: RunOptions, on_tick=None) -> dict:

@@ -72,7 +72,6 @@ def _walls(name, center, inner, z0, height, w, color) -> list[Box]:
 
 def create_static_boxes(client: int, boxes: list[Box]) -> int:
     """One static multi-link body holding all boxes (one body keeps collision queries cheap)."""
-    body = -1
     col, vis, pos = [], [], []
     for b in boxes:
         half = [s / 2 for s in b.size]
@@ -80,7 +79,7 @@ def create_static_boxes(client: int, boxes: list[Box]) -> int:
         vis.append(p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=b.color, physicsClientId=client))
         pos.append(b.center)
     n = len(boxes)
-    body = p.createMultiBody(
+    return p.createMultiBody(
         baseMass=0,
         baseCollisionShapeIndex=col[0],
         baseVisualShapeIndex=vis[0],
@@ -97,7 +96,6 @@ def create_static_boxes(client: int, boxes: list[Box]) -> int:
         linkJointAxis=[[0, 0, 1]] * (n - 1),
         physicsClientId=client,
     )
-    return body
 
 
 def create_object_body(client: int, spec: ObjectSpec, xyz, mass: float | None = None) -> int:

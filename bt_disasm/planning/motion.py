@@ -9,6 +9,7 @@ made against where the others will rest, so some delay always clears it.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -161,8 +162,9 @@ class MotionService:
         return False
 
     # ------------------------------------------------------------------ planning
-    def plan_to(self, robot: str, goal_q: np.ndarray, label: str) -> Trajectory:
-        """OMPL joint-space plan from where the robot will rest to ``goal_q``, time-parameterised."""
+    def plan_to(self, robot: str, goal_q: np.ndarray, label: str, planner: str | None = None) -> Trajectory:
+        """OMPL joint-space plan from where the robot will rest to ``goal_q``, time-parameterised
+        (``planner`` overrides the run's default planner for this query)."""
         arm = self.scene.arms[robot]
         others = self.others_rest(robot)
         start = self.start_q(robot)
@@ -174,7 +176,8 @@ class MotionService:
         self._query += 1
         self.stats.queries += 1
         t0 = time.perf_counter()
-        res = plan_joint_path(start, goal_q, arm.lower, arm.upper, valid, self.opts.planner, seed=self.seed * 100003 + self._query)
+        popts = dataclasses.replace(self.opts.planner, planner=planner) if planner else self.opts.planner
+        res = plan_joint_path(start, goal_q, arm.lower, arm.upper, valid, popts, seed=self.seed * 100003 + self._query)
         self.stats.times_ms.append((time.perf_counter() - t0) * 1000)
         self.stats.validity_checks += res.validity_checks
         if not res.ok:

@@ -40,6 +40,13 @@ _DUP_TOL = 1e-12  # max-norm distance under which consecutive waypoints count as
 _KNOT_MERGE = 1e-9  # drop uniform sample times this close to a profile breakpoint
 
 
+def _hermite(u, h, p0, p1, v0, v1):
+    """Cubic Hermite position at normalised time ``u`` in an interval of length ``h`` (scalar or arrays)."""
+    u2 = u * u
+    u3 = u2 * u
+    return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * h * v0 + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * h * v1
+
+
 @dataclass
 class Trajectory:
     """Sampled joint trajectory, interpolated by cubic Hermite splines on (positions, velocities).
@@ -94,11 +101,8 @@ class Trajectory:
             return self.positions[-1].copy()
         i = int(np.searchsorted(times, t, side="right")) - 1
         h = times[i + 1] - times[i]
-        u = (t - times[i]) / h
-        u2 = u * u
-        u3 = u2 * u
-        return ((2 * u3 - 3 * u2 + 1) * self.positions[i] + (u3 - 2 * u2 + u) * h * self.velocities[i]
-                + (-2 * u3 + 3 * u2) * self.positions[i + 1] + (u3 - u2) * h * self.velocities[i + 1])
+        return _hermite((t - times[i]) / h, h, self.positions[i], self.positions[i + 1],
+                        self.velocities[i], self.velocities[i + 1])
 
     def sample_velocity(self, t: float) -> np.ndarray:
         return self.sample_many(np.array([t], dtype=float), derivative=1)[0]
@@ -120,10 +124,8 @@ class Trajectory:
         p0, p1 = self.positions[i], self.positions[i + 1]
         v0, v1 = self.velocities[i], self.velocities[i + 1]
         u2 = u * u
-        u3 = u2 * u
         if derivative == 0:
-            out = ((2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * h * v0
-                   + (-2 * u3 + 3 * u2) * p1 + (u3 - u2) * h * v1)
+            out = _hermite(u, h, p0, p1, v0, v1)
         elif derivative == 1:
             out = ((6 * u2 - 6 * u) * (p0 - p1) / h + (3 * u2 - 4 * u + 1) * v0 + (3 * u2 - 2 * u) * v1)
             out[outside] = 0.0

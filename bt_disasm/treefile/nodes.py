@@ -148,15 +148,20 @@ def type_name(annotation: Any) -> str:
     return getattr(annotation, "__name__", None) or str(annotation).replace("typing.", "")
 
 
+def _converts(value: str, annotation: Any) -> bool:
+    """Whether py_trees' own conversion turns *value* into *annotation*."""
+    try:
+        ok, _ = convert_str_to_type(value, annotation)
+    except Exception:  # conversions raise whatever the target type raises
+        return False
+    return bool(ok)
+
+
 def literal_problem(value: str, annotation: Any) -> str:
     """Why *value* cannot become *annotation* the way py_trees converts it (``""`` if it can)."""
     if annotation in (Any, object, str, inspect.Parameter.empty) or isinstance(annotation, str):
         return ""  # a string annotation (postponed evaluation) is not converted by py_trees either
-    try:
-        ok, _ = convert_str_to_type(value, annotation)
-    except Exception:  # conversions raise whatever the target type raises
-        ok = False
-    if ok:
+    if _converts(value, annotation):
         return ""
     text = f"'{value}' is not a valid {type_name(annotation)}"
     if inspect.isclass(annotation) and issubclass(annotation, enum.Enum):
@@ -178,11 +183,7 @@ def port_literal_problem(value: str, data_type: Any) -> str:
     """
     if data_type is str:
         return ""
-    try:
-        ok, _ = convert_str_to_type(value, data_type)
-    except Exception:  # conversions raise whatever the target type raises
-        ok = False
-    if ok:
+    if _converts(value, data_type):
         return ""
     if not (inspect.isclass(data_type) and issubclass(data_type, enum.Enum)) and data_type not in (int, float, bool):
         if get_origin(data_type) is None:
