@@ -110,6 +110,7 @@ def _train_cmd(args: argparse.Namespace) -> int:
 
         record["initialised_from"] = load_record(Path(args.init))
     save_weights(net, out, record)
+    _write_postprocess(out, ds, args.train_seed, args.train_count, console)
     eds = _load(eval_dir, err)
     if eds is not None:
         perc = LearnedPerception(weights=out, threads=1)
@@ -123,6 +124,33 @@ def _train_cmd(args: argparse.Namespace) -> int:
             write_report(report, DATA_ROOT / "train_eval" / "report.json", eds)
         _print_report(console, record["final_metrics"])
     console.print(f"weights: {out} ({out.stat().st_size / 1e6:.2f} MB), record: {out.with_suffix('.json')}, log: {log_path}")
+    return 0
+
+
+def _write_postprocess(weights: Path, ds, seed: int, count: int, console: Console) -> None:
+    from .learned.evaluate import size_prior
+    from .learned.infer import postprocess_path
+
+    rec = {
+        "weights": weights.name,
+        "min_top_width_m": size_prior(ds),
+        "how": "per class, 0.5 x the 1st percentile of the narrower top-face side over the training set's targets "
+        "(bt_disasm.perception.learned.evaluate.size_prior); LearnedPerception drops narrower detections",
+        "data": {"seed": seed, "count": count},
+        "reproduce": f"bt-disasm perception calibrate --weights {weights} --train-seed {seed} --train-count {count}",
+    }
+    path = postprocess_path(weights)
+    path.write_text(json.dumps(rec, indent=2))
+    console.print(f"post-processing constants: {path}")
+
+
+def _calibrate_cmd(args: argparse.Namespace) -> int:
+    console, err = Console(), Console(stderr=True)
+    folder = _ensure_dataset(Path(args.data) if args.data else None, args.train_seed, args.train_count, err, args.quiet)
+    ds = _load(folder, err)
+    if ds is None:
+        return 2
+    _write_postprocess(Path(args.weights), ds, args.train_seed, args.train_count, console)
     return 0
 
 
@@ -141,6 +169,8 @@ def _print_report(console: Console, report: dict) -> None:
         f"grasp-point error: median {g['median']} mm, p95 {g['p95']} mm (n={g['n']}; oracle {g['oracle_median']} / {g['oracle_p95']} mm)   "
         f"{report['ms_per_frame']} ms/frame (p95 {report['ms_per_frame_p95']}; with detections {report.get('ms_per_frame_with_detections')})   load {report['load_s']} s"
     )
+    if report.get("ms_parts"):
+        console.print("time per frame, medians: " + ", ".join(f"{k.removesuffix('_ms')} {v} ms" for k, v in report["ms_parts"].items()))
 
 
 def _eval_cmd(args: argparse.Namespace) -> int:
@@ -205,6 +235,14 @@ def register(sub) -> None:
     t.add_argument("--plots", action="store_true", help=f"also write the eval report and plots to {DATA_ROOT}/train_eval/")
     t.add_argument("--quiet", action="store_true")
     t.set_defaults(func=_train_cmd)
+
+    c = ps.add_parser("calibrate", help="measure the post-processing constants (class size prior) on the training set")
+    c.add_argument("--weights", default="assets/models/segnet_rgbd.pt", help="the weights they are for (written next to them)")
+    c.add_argument("--data", default=None, help="training dataset folder (default: runs/perception/data_seed<S>_n<N>)")
+    c.add_argument("--train-seed", type=int, default=DEFAULT_TRAIN_SEED)
+    c.add_argument("--train-count", type=int, default=DEFAULT_TRAIN_COUNT)
+    c.add_argument("--quiet", action="store_true")
+    c.set_defaults(func=_calibrate_cmd)
 
     e = ps.add_parser("eval", help="evaluate on held-out seeds: per-class P/R/IoU, grasp error, timing")
     e.add_argument("--weights", default=None, help="weights file (default: the shipped assets/models/segnet_rgbd.pt)")

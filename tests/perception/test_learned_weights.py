@@ -28,7 +28,6 @@ def test_weights_record(perception):
     assert "final_metrics" in rec
 
 
-@pytest.mark.xfail(strict=True, reason="shipped weights: battery_top / battery_module precision below 0.95 (issue 5, open)")
 def test_thresholds_on_small_held_out_set(perception, tmp_path):
     import json
 

@@ -5,7 +5,11 @@ What counts (the robot's view of the task): a ground-truth object is a *target* 
 true mask, yields a detection and no other visible object rests on it (lower cells of a stack show only side
 faces; with depth noise their slivers can pass ``detection_from_mask``, so they are excluded by geometry). A prediction counts when it yields a detection too. Predictions are matched greedily by score to
 targets of the same class at mask IoU >= 0.5; a prediction that matches only a non-target object (a side
-sliver) is ignored, anything else unmatched is a false positive. The grasp-point error is measured on
+sliver) is ignored, anything else unmatched is a false positive. An object held by the other arm's gripper
+(in the generator's scenes, one whose true top lies more than ``CARRIED_OFFSET_M`` from its place in the pack)
+is neither a target nor a false positive: a prediction matching it, or lying mostly on it, is ignored, as the
+loop ignores every detection at a gripper (``WorldModel.update``: the robots know what they carry). The
+grasp-point error is measured on
 matched targets whose true mask is not partial (not cut by the image border or an arm), against the true
 top-face centre.
 """
@@ -28,6 +32,7 @@ from .dataset import CLASSES, ROBOT_ID, Dataset
 
 IOU_THRESHOLD = 0.5
 FAKE_ROBOT_BODY = 1_000_000
+CARRIED_OFFSET_M = 0.05  # placement jitter is a few mm; a carried object is tens of cm from its place
 
 
 @dataclass
@@ -63,6 +68,53 @@ def _covered(name: str, top: np.ndarray, objs, specs) -> bool:
     return False
 
 
+@dataclass
+class GroundTruth:
+    targets: list  # (class index, mask, true top centre, oracle Detection)
+    ignored: list  # (class index, mask): visible but no target (side slivers, covered cells)
+    carried: list  # masks of objects at the other arm's gripper
+
+
+class TruthBuilder:
+    """What counts in image ``i`` of a dataset (see the module docstring)."""
+
+    def __init__(self, ds: Dataset):
+        self.ds = ds
+        pack = load_pack(ds.meta.get("options", {}).get("pack", "nissan_env200"))
+        self.specs = {o.name: o for o in pack.objects}
+        self.home_top = {o.name: np.array(pack.world_xyz(o)) + [0.0, 0.0, o.half_height] for o in pack.objects}
+
+    def __call__(self, i: int, img: CameraImage) -> GroundTruth:
+        ds = self.ds
+        blocked = ds.inst[i] == ROBOT_ID
+        gt = GroundTruth([], [], [])
+        objs = list(ds.objects(i))
+        for iid, ci, top, name in objs:
+            m = ds.inst[i] == iid
+            if name in self.home_top and np.linalg.norm(top - self.home_top[name]) > CARRIED_OFFSET_M:
+                gt.carried.append(m)
+                continue
+            det = detection_from_mask(m, img.depth_m, img.K, img.T_world_cam, CLASSES[ci], 1.0, img.robot, blocked)
+            if det is None or _covered(name, top, objs, self.specs):
+                gt.ignored.append((ci, m))
+            else:
+                gt.targets.append((ci, m, top, det))
+        return gt
+
+
+def size_prior(ds: Dataset, percentile: float = 1.0, factor: float = 0.5) -> dict[str, float]:
+    """Per class, the smallest plausible width of a visible top face (metres): ``factor`` times the
+    ``percentile`` of the narrower top-face side over the dataset's targets (partial views included).
+    Computed on the training set; ``LearnedPerception`` drops detections narrower than this (a strip of the
+    tray rim taken for the cover cannot be a cover seen from above)."""
+    truth = TruthBuilder(ds)
+    widths: dict[str, list[float]] = {c: [] for c in CLASSES}
+    for i in range(len(ds)):
+        for ci, _m, _top, det in truth(i, camera_image(ds, i)).targets:
+            widths[CLASSES[ci]].append(min(det.footprint[2], det.footprint[3]))
+    return {c: round(factor * float(np.percentile(v, percentile)), 4) for c, v in widths.items() if v}
+
+
 def _iou(a: np.ndarray, b: np.ndarray) -> float:
     inter = np.count_nonzero(a & b)
     return inter / max(1, np.count_nonzero(a | b))
@@ -83,28 +135,25 @@ def evaluate(
     times, seg_times = [], []
     shown = []
     perception.robot_bodies = {FAKE_ROBOT_BODY}
-    specs = {o.name: o for o in load_pack(ds.meta.get("options", {}).get("pack", "nissan_env200")).objects}
+    truth = TruthBuilder(ds)
+    n_carried = 0
+    parts: dict[str, list[float]] = {}
     thr = perception.score_threshold
     for i in range(len(ds)):
         img = camera_image(ds, i)
         blocked = ds.inst[i] == ROBOT_ID
-        # ground truth targets
-        targets, ignored = [], []
-        objs = list(ds.objects(i))
-        for iid, ci, top, name in objs:
-            m = ds.inst[i] == iid
-            det = detection_from_mask(m, img.depth_m, img.K, img.T_world_cam, CLASSES[ci], 1.0, img.robot, blocked)
-            if det is None or _covered(name, top, objs, specs):
-                ignored.append((ci, m))
-            else:
-                targets.append((ci, m, top, det))
+        gt = truth(i, img)
+        targets, ignored, carried = gt.targets, gt.ignored, gt.carried
+        n_carried += len(carried)
         # predictions (timed like the loop: segmentation + detections)
         t = time.perf_counter()
         insts = perception.segment(img)
         seg_times.append(time.perf_counter() - t)
+        for k, v in getattr(perception, "last_timing", {}).items():
+            parts.setdefault(k, []).append(v)
         preds: list[_Pred] = []
         for inst in insts:
-            det = detection_from_mask(inst.mask, img.depth_m, img.K, img.T_world_cam, CLASSES[inst.class_index], inst.score, img.robot, blocked)
+            det = perception.detection(inst, img, blocked)
             if det is not None:
                 preds.append(_Pred(inst.class_index, inst.score, inst.mask, det.grasp_point))
         times.append(time.perf_counter() - t)
@@ -123,6 +172,9 @@ def evaluate(
             if best is None:
                 if any(ci == q.cls and _iou(q.mask, m) >= IOU_THRESHOLD for ci, m in ignored):
                     continue
+                area = np.count_nonzero(q.mask)
+                if any(np.count_nonzero(q.mask & m) >= 0.5 * area for m in carried):
+                    continue  # (part of) an object at a gripper
                 scored[q.cls].append((q.score, False))
                 if q.score >= thr:
                     per_class[q.cls]["fp"] += 1
@@ -164,6 +216,7 @@ def evaluate(
         "dataset_seed": ds.meta.get("seed"),
         "iou_threshold": IOU_THRESHOLD,
         "score_threshold": thr,
+        "carried_ignored": n_carried,
         "classes": classes,
         "grasp_error_mm": {
             "median": round(float(np.median(ge)), 3) if len(ge) else None,
@@ -177,6 +230,8 @@ def evaluate(
         "ms_per_frame_p95": round(float(np.percentile(seg_ms, 95)), 2),
         # ... plus detection_from_mask on every instance (the path the oracle shares)
         "ms_per_frame_with_detections": round(float(np.median(ms)), 2),
+        # the parts of ms_per_frame (medians): inputs (height map, normalisation), network, instance grouping
+        "ms_parts": {k: round(float(np.median(v)), 2) for k, v in parts.items()},
         "ms_per_frame_with_detections_p95": round(float(np.percentile(ms, 95)), 2),
         "load_s": round(float(getattr(perception, "load_s", float("nan"))), 3),
         "_plots": {"shown": shown, "scored": scored, "n_targets": n_targets.tolist()},

@@ -15,17 +15,26 @@ from pathlib import Path
 import cv2
 import numpy as np
 import torch
+import torch.nn.functional as F
+from torch import nn
 
 from bt_disasm.resources import asset_path
 from bt_disasm.sim.camera import CameraImage
 
 from ..detection import Detection, detection_from_mask
 from .dataset import CLASSES
-from .model import SegNet, make_input
+from .model import SegNet, height_map, make_input
 
 DEFAULT_WEIGHTS = "models/segnet_rgbd.pt"
 MIN_SEED_PIXELS = 4
 GROW_ITERATIONS = 4  # the boundary band is ~2 px either side of a contact
+# occlusion-aware merging of same-class fragments (see merge_occluded)
+MERGE_HEIGHT_TOL_M = 0.006  # two fragments of one top surface: their top heights agree within this
+OCCLUDER_ABOVE_M = 0.004  # a pixel this far above a surface lies in front of it (nearer the camera)
+MERGE_MAX_UNEXPLAINED = 0.03  # share of the fragments' joint hull that may be neither fragment nor occluder
+# one face, one object (see absorb_continuations)
+SAME_FACE_M = 0.002  # two regions' top heights within this and touching: one continuous face
+CONTINUATION_SHARE = 0.3  # of a region's outline that runs on into the larger face
 
 
 @dataclass
@@ -33,11 +42,27 @@ class Instance:
     class_index: int
     mask: np.ndarray  # (H, W) bool
     score: float
+    box: tuple[int, int, int, int] | None = None  # x, y, w, h containing the mask (None: the whole image)
+
+    def bounds(self) -> tuple[int, int, int, int]:
+        if self.box is None:
+            self.box = cv2.boundingRect(self.mask.astype(np.uint8))
+        return self.box
 
 
 def load_record(weights: Path) -> dict:
     rec = weights.with_suffix(".json")
     return json.loads(rec.read_text()) if rec.is_file() else {}
+
+
+def postprocess_path(weights: Path) -> Path:
+    """Where the post-processing constants measured for these weights live (``bt-disasm perception calibrate``)."""
+    return weights.with_name(weights.stem + "_postprocess.json")
+
+
+def load_postprocess(weights: Path) -> dict:
+    p = postprocess_path(weights)
+    return json.loads(p.read_text()) if p.is_file() else {}
 
 
 def build_model(weights: str | Path | None = None, state: dict | None = None) -> tuple[SegNet, dict]:
@@ -54,52 +79,218 @@ def build_model(weights: str | Path | None = None, state: dict | None = None) ->
     return net.eval(), record
 
 
+class _Decoded(nn.Module):
+    """The net plus the per-pixel decoding, so it runs inside the traced graph on channels-last data: the
+    class map at full resolution (uint8, 0 = background), the boundary mask, and the softmax probability of
+    each pixel's class at 1/2 resolution (only instance scores use it: a quarter of the work)."""
+
+    def __init__(self, net: SegNet):
+        super().__init__()
+        self.net = net
+
+    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        half = self.net.half_logits(x)
+        y = F.interpolate(half, size=x.shape[-2:], mode="bilinear", align_corners=False)[0]
+        cls = y[:-1].argmax(0)
+        lg = half[0, :-1]
+        prob = 1.0 / torch.exp(lg - lg.max(0, keepdim=True)[0]).sum(0)
+        return cls.to(torch.uint8), prob, y[-1] > 0
+
+
 def instances_from_output(
-    cls_map: np.ndarray, boundary: np.ndarray, probs: np.ndarray | None = None, logits: np.ndarray | None = None
+    cls_map: np.ndarray,
+    boundary: np.ndarray,
+    prob: np.ndarray | None = None,
+    height: np.ndarray | None = None,
+    occluder: np.ndarray | None = None,
 ) -> list[Instance]:
     """Group a class map (H, W uint8, 0 = background) into instances using the same-class boundary mask.
 
-    ``probs`` (1 + C, H, W) or ``logits`` (same shape; softmax taken over the instance's pixels only) give each
-    instance's score: the mean probability of its class over its mask."""
+    ``prob`` (H, W): the softmax probability of each pixel's class; an instance's score is its mean (1.0 if
+    not given). With ``height`` (world z of every pixel) fragments of one object cut apart by something in
+    front of it are joined again (``merge_occluded``); ``occluder`` marks pixels known to be in front (the
+    robots' own pixels)."""
     out: list[Instance] = []
     kernel = np.ones((3, 3), np.uint8)
-    for c in np.unique(cls_map):
-        if c == 0:
-            continue
+    H, W = cls_map.shape
+    for c in np.nonzero(np.bincount(cls_map.ravel(), minlength=2)[1:])[0] + 1:
         mask = (cls_map == c).astype(np.uint8)
         x, y, w, h = cv2.boundingRect(mask)
         x0, y0 = max(0, x - 1), max(0, y - 1)
-        x1, y1 = min(mask.shape[1], x + w + 1), min(mask.shape[0], y + h + 1)
-        m = mask[y0:y1, x0:x1]
-        seeds = m & (~boundary[y0:y1, x0:x1]).astype(np.uint8)
+        x1, y1 = min(W, x + w + 1), min(H, y + h + 1)
+        sl = (slice(y0, y1), slice(x0, x1))
+        m = mask[sl]
+        seeds = m & (~boundary[sl]).astype(np.uint8)
         n, lab, stats, _ = cv2.connectedComponentsWithStats(seeds, connectivity=4)
-        keep = np.zeros(n, np.uint16)
+        keep = np.zeros(n, np.int32)
         k = 0
+        boxes = [None]  # per kept label: the seed's box grown by what the band can add, in image coordinates
+        g = GROW_ITERATIONS
         for i in range(1, n):
             if stats[i, cv2.CC_STAT_AREA] >= MIN_SEED_PIXELS:
                 k += 1
                 keep[i] = k
+                bx, by = x0 + stats[i, cv2.CC_STAT_LEFT] - g, y0 + stats[i, cv2.CC_STAT_TOP] - g
+                bx1, by1 = bx + stats[i, cv2.CC_STAT_WIDTH] + 2 * g, by + stats[i, cv2.CC_STAT_HEIGHT] + 2 * g
+                boxes.append((max(bx, x0), max(by, y0), min(bx1, x1), min(by1, y1)))
         if k == 0:
             continue
-        lab = keep[lab]
+        lab = keep[lab].astype(np.uint16)
         if k > 1 or (lab == 0).any():
             for _ in range(GROW_ITERATIONS):
                 grown = cv2.dilate(lab, kernel)
                 lab = np.where((lab == 0) & (m > 0), grown, lab)
-        for i in range(1, k + 1):
-            sub = lab == i
+        labels = [[i] for i in range(1, k + 1)]  # each instance: the seed labels it is made of
+        if height is not None and k > 1:
+            labels = merge_occluded(lab, k, m, height[sl], None if occluder is None else occluder[sl])
+        lab_prob = None
+        if prob is not None:
+            lab_i = lab.astype(np.intp).ravel()
+            lab_prob = np.bincount(lab_i, weights=prob[sl].ravel(), minlength=k + 1)
+            lab_area = np.bincount(lab_i, minlength=k + 1)
+        for parts in labels:
+            sub = lab == parts[0] if len(parts) == 1 else np.isin(lab, parts)
             full = np.zeros(mask.shape, bool)
-            full[y0:y1, x0:x1] = sub
-            if probs is not None:
-                score = float(probs[c, y0:y1, x0:x1][sub].mean())
-            elif logits is not None:
-                lg = logits[:, y0:y1, x0:x1][:, sub]
-                e = np.exp(lg - lg.max(0, keepdims=True))
-                score = float((e[c] / e.sum(0)).mean())
-            else:
-                score = 1.0
-            out.append(Instance(int(c) - 1, full, score))
+            full[sl] = sub
+            score = float(lab_prob[parts].sum() / max(1, lab_area[parts].sum())) if lab_prob is not None else 1.0
+            bx0, by0 = min(boxes[i][0] for i in parts), min(boxes[i][1] for i in parts)
+            bx1, by1 = max(boxes[i][2] for i in parts), max(boxes[i][3] for i in parts)
+            out.append(Instance(int(c) - 1, full, score, (bx0, by0, bx1 - bx0, by1 - by0)))
+    if height is not None and len(out) > 1:
+        out = absorb_continuations(out, height, occluder)
     return out
+
+
+def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np.ndarray | None) -> list[Instance]:
+    """Give a region whose face runs on, at the same height and with no step, into a larger instance of
+    another class to that instance.
+
+    Why: an object's top face ends at a height step (a screw on a cable, a cable on the module, a plate on a
+    cell, a cell on the one below) or at a gap (the floor between stacks). A patch of the module face the net
+    labels "cable" (beside an arm, where context is cut off) or a corner of a leaf cell labelled "module"
+    has neither: it is part of the larger face around it, not an object of its own."""
+    H, W = height.shape
+    kernel = np.ones((5, 5), np.uint8)
+    info = []
+    owner = np.full((H, W), -1, np.int32)
+    for i, inst in enumerate(insts):
+        x, y, w, h = inst.bounds()
+        crop = inst.mask[y : y + h, x : x + w]
+        zs = height[y : y + h, x : x + w][crop]
+        info.append({"box": (x, y, w, h), "area": len(zs), "h": float(np.median(zs)) if len(zs) else 0.0})
+        owner[y : y + h, x : x + w][crop] = i
+    order = sorted(range(len(insts)), key=lambda i: info[i]["area"])
+    absorbed: dict[int, int] = {}
+    for i in order:
+        x, y, w, h = info[i]["box"]
+        ys, xs = slice(max(0, y - 2), min(H, y + h + 2)), slice(max(0, x - 2), min(W, x + w + 2))
+        mi = insts[i].mask[ys, xs]
+        ring = cv2.dilate(mi.astype(np.uint8), kernel).astype(bool) & ~mi
+        if occluder is not None:
+            ring &= ~occluder[ys, xs]
+        n_ring = int(np.count_nonzero(ring))
+        if n_ring == 0:
+            continue
+        near = owner[ys, xs][ring]
+        zr = height[ys, xs][ring]
+        best, best_n = None, 0
+        for j in np.unique(near[near >= 0]):
+            j = int(j)
+            while j in absorbed:
+                j = absorbed[j]
+            if j == i or insts[j].class_index == insts[i].class_index or info[j]["area"] < 2 * info[i]["area"]:
+                continue
+            if abs(info[j]["h"] - info[i]["h"]) > SAME_FACE_M:
+                continue
+            n = int(np.count_nonzero((near == j) & (np.abs(zr - info[i]["h"]) <= SAME_FACE_M)))
+            if n > best_n:
+                best, best_n = j, n
+        if best is not None and best_n >= CONTINUATION_SHARE * n_ring:
+            J = insts[best]
+            area = info[best]["area"] + info[i]["area"]
+            bx, by, bw, bh = info[best]["box"]
+            box = (min(x, bx), min(y, by), max(x + w, bx + bw) - min(x, bx), max(y + h, by + bh) - min(y, by))
+            insts[best] = Instance(J.class_index, J.mask | insts[i].mask, (J.score * info[best]["area"] + insts[i].score * info[i]["area"]) / area, box)
+            info[best]["area"] = area
+            info[best]["box"] = box
+            owner[insts[i].mask] = best
+            absorbed[i] = best
+    return [inst for i, inst in enumerate(insts) if i not in absorbed]
+
+
+def merge_occluded(lab: np.ndarray, k: int, m: np.ndarray, height: np.ndarray, occluder: np.ndarray | None) -> list[list[int]]:
+    """Join instances of one class that are one object cut apart by something nearer the camera; returns the
+    groups of instance labels (1..k in ``lab``, one class's crop; ``m`` its class mask).
+
+    Why: an arm over the module, or a carried object, splits one top face into several fragments, and each
+    would become a track. Two fragments are one object when (1) they lie in different connected regions of
+    the class mask (fragments the learned boundary split, such as neighbouring leaf cells, stay apart),
+    (2) their top surfaces are at one height, (3) both touch something in front of them, and (4) what lies
+    between them (the rest of their joint convex hull) is in front: a robot pixel or a surface above theirs.
+    A gap that shows something lower (the tray floor between two stacks, the cells below a top cell) or
+    another instance of the class keeps them apart."""
+    _, raw = cv2.connectedComponents(m, connectivity=8)
+    region = np.zeros(k + 1, np.int32)
+    fg = lab > 0
+    region[lab[fg]] = raw[fg]  # an instance lies in one region of the class mask
+    if len(set(region[1:].tolist())) < 2:
+        return [[i] for i in range(1, k + 1)]
+    ring_kernel = np.ones((5, 5), np.uint8)
+    items = []
+    for i in range(1, k + 1):
+        mi = (lab == i).astype(np.uint8)
+        x, y, w, h = cv2.boundingRect(mi)
+        ys, xs = slice(max(0, y - 2), y + h + 2), slice(max(0, x - 2), x + w + 2)
+        zi = height[y : y + h, x : x + w][mi[y : y + h, x : x + w] > 0]
+        top = float(np.percentile(zi[:: max(1, len(zi) // 400)], 90))
+        ring = cv2.dilate(mi[ys, xs], ring_kernel).astype(bool) & (mi[ys, xs] == 0)
+        front = height[ys, xs] > top + OCCLUDER_ABOVE_M
+        if occluder is not None:
+            front |= occluder[ys, xs]
+        if not (ring & front).any():
+            continue  # nothing in front of it: not a fragment of an occluded object
+        cnts, _ = cv2.findContours(mi[y : y + h, x : x + w], cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        hull = cv2.convexHull(np.concatenate(cnts) + np.array([x, y], np.int32))
+        items.append({"labels": [i], "regions": {int(region[i])}, "h": top, "box": (x, y, x + w, y + h), "hull": hull})
+    merged = True
+    while merged and len(items) > 1:
+        merged = False
+        for a in range(len(items)):
+            for b in range(a + 1, len(items)):
+                A, B = items[a], items[b]
+                if A["regions"] & B["regions"] or abs(A["h"] - B["h"]) > MERGE_HEIGHT_TOL_M:
+                    continue
+                hull = cv2.convexHull(np.concatenate([A["hull"], B["hull"]]))
+                if _joined_by_occluder(A, B, hull, lab, height, occluder):
+                    box = (min(A["box"][0], B["box"][0]), min(A["box"][1], B["box"][1]), max(A["box"][2], B["box"][2]), max(A["box"][3], B["box"][3]))
+                    items[a] = {"labels": A["labels"] + B["labels"], "regions": A["regions"] | B["regions"], "h": max(A["h"], B["h"]), "box": box, "hull": hull}
+                    del items[b]
+                    merged = True
+                    break
+            if merged:
+                break
+    grouped = {i for it in items for i in it["labels"]}
+    return [it["labels"] for it in items] + [[i] for i in range(1, k + 1) if i not in grouped]
+
+
+def _joined_by_occluder(A: dict, B: dict, hull: np.ndarray, lab: np.ndarray, height: np.ndarray, occluder: np.ndarray | None) -> bool:
+    x0, y0 = min(A["box"][0], B["box"][0]), min(A["box"][1], B["box"][1])
+    x1, y1 = max(A["box"][2], B["box"][2]), max(A["box"][3], B["box"][3])
+    sl = (slice(y0, y1), slice(x0, x1))
+    inside = np.zeros((y1 - y0, x1 - x0), np.uint8)
+    cv2.fillConvexPoly(inside, hull - np.array([x0, y0], np.int32), 1)
+    labs = lab[sl]
+    both = np.isin(labs, A["labels"] + B["labels"])
+    between = inside.astype(bool) & ~both
+    n_between = int(np.count_nonzero(between))
+    if n_between == 0:
+        return False
+    front = height[sl] > max(A["h"], B["h"]) + OCCLUDER_ABOVE_M
+    if occluder is not None:
+        front |= occluder[sl]
+    front &= labs == 0  # another instance of this class in the gap: a different object lies between them
+    explained = int(np.count_nonzero(between & front))
+    return explained > 0 and n_between - explained <= MERGE_MAX_UNEXPLAINED * int(np.count_nonzero(inside))
 
 
 class LearnedPerception:
@@ -120,6 +311,7 @@ class LearnedPerception:
         threads: int | None = None,
         score_threshold: float = 0.5,
         image_size: tuple[int, int] = (240, 320),
+        min_top_width: dict[str, float] | None = None,
     ):
         t0 = time.perf_counter()
         if threads is not None:
@@ -128,34 +320,68 @@ class LearnedPerception:
         self.score_threshold = score_threshold
         net, self.record = build_model(weights)
         self.classes = tuple(self.record.get("classes", CLASSES))
+        # narrowest plausible top face per class, measured on the training set (evaluate.size_prior)
+        self.postprocess = load_postprocess(Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS))
+        self.min_top_width = dict(self.postprocess.get("min_top_width_m", {}) if min_top_width is None else min_top_width)
         net = net.to(memory_format=torch.channels_last)
-        self._eager, self._traced_hw = net, tuple(image_size)
+        self._eager, self._traced_hw = _Decoded(net).eval(), tuple(image_size)
         with torch.inference_mode():
             example = torch.zeros(1, 5, *image_size).contiguous(memory_format=torch.channels_last)
-            self.net = torch.jit.freeze(torch.jit.trace(net, example))
+            self.net = torch.jit.freeze(torch.jit.trace(self._eager, example))
             self.net(example)  # first call optimises the graph
         self.load_s = time.perf_counter() - t0
 
-    def segment(self, image: CameraImage) -> list[Instance]:
-        x = torch.from_numpy(make_input(image.rgb, image.depth_m, image.K, image.T_world_cam))[None]
+    def robot_mask(self, image: CameraImage) -> np.ndarray | None:
+        """The robots' own pixels (a robot knows its geometry; the segmentation buffer stands in for that)."""
+        if not self.robot_bodies:
+            return None
+        seg = image.seg_body
+        out = np.zeros(seg.shape, bool)
+        for b in self.robot_bodies:
+            out |= seg == b
+        return out
+
+    def segment(self, image: CameraImage, robot: np.ndarray | None = None) -> list[Instance]:
+        """Instance masks for one image. Pixels of the robots themselves (``robot``, or from
+        ``robot_bodies``) are never objects, and mark what may cut an object into fragments."""
+        t0 = time.perf_counter()
+        if robot is None:
+            robot = self.robot_mask(image)
+        height = height_map(image.depth_m, image.K, image.T_world_cam)
+        x = torch.from_numpy(make_input(image.rgb, image.depth_m, image.K, image.T_world_cam, height))[None]
         x = x.contiguous(memory_format=torch.channels_last)
+        t1 = time.perf_counter()
         with torch.inference_mode():
             net = self.net if tuple(x.shape[-2:]) == self._traced_hw else self._eager  # traced for one size
-            y = net(x)[0].contiguous()
-            cls_map = y[:-1].argmax(0).to(torch.uint8).numpy()
-            boundary = (y[-1] > 0).numpy()
-            logits = y[:-1].numpy()
-        return instances_from_output(cls_map, boundary, logits=logits)
+            cls_t, prob_t, bnd_t = net(x)
+            cls_map, prob, boundary = cls_t.numpy(), prob_t.numpy(), bnd_t.numpy()
+        t2 = time.perf_counter()
+        if prob.shape != cls_map.shape:
+            prob = cv2.resize(prob, cls_map.shape[::-1], interpolation=cv2.INTER_NEAREST)
+        if robot is not None:
+            cls_map = np.where(robot, np.uint8(0), cls_map)
+        out = instances_from_output(cls_map, boundary, prob, height, robot)
+        t3 = time.perf_counter()
+        # where the time of the last call went (ms): inputs, network (with per-pixel decoding), instances
+        self.last_timing = {"input_ms": (t1 - t0) * 1e3, "net_ms": (t2 - t1) * 1e3, "instances_ms": (t3 - t2) * 1e3}
+        return out
+
+    def detection(self, inst: Instance, image: CameraImage, blocked: np.ndarray | None) -> Detection | None:
+        """The 3-D detection of one instance, or None when it has no grippable top face or one narrower than
+        any object of its class shows (``min_top_width``)."""
+        cls = self.classes[inst.class_index]
+        det = detection_from_mask(inst.mask, image.depth_m, image.K, image.T_world_cam, cls, inst.score, image.robot, blocked)
+        if det is not None and min(det.footprint[2], det.footprint[3]) < self.min_top_width.get(cls, 0.0):
+            return None
+        return det
 
     def detect(self, image: CameraImage) -> list[Detection]:
-        blocked = np.isin(image.seg_body, list(self.robot_bodies)) if self.robot_bodies else None
+        blocked = self.robot_mask(image)
         out: list[Detection] = []
-        for inst in self.segment(image):
+        for inst in self.segment(image, blocked):
             if inst.score < self.score_threshold:
                 continue
-            det = detection_from_mask(
-                inst.mask, image.depth_m, image.K, image.T_world_cam, self.classes[inst.class_index], inst.score, image.robot, blocked
-            )
+            det = self.detection(inst, image, blocked)
             if det is not None:
                 out.append(det)
         return out

@@ -58,13 +58,16 @@ class SegNet(nn.Module):
         self.d2, self.d1, self.d0 = _Up(c[3], c[2], c[2]), _Up(c[2], c[1], c[1] * 4 // 3), _Up(c[1] * 4 // 3, c[0], c[0])
         self.head = nn.Conv2d(c[0], 1 + N_CLASSES + 1, 1)
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
+    def half_logits(self, x: torch.Tensor) -> torch.Tensor:
+        """The output at 1/2 resolution (what ``forward`` upsamples)."""
         x0 = self.stem(x)
         x1 = self.e1(x0)
         x2 = self.e2(x1)
         x3 = self.e3(x2)
-        y = self.d0(self.d1(self.d2(x3, x2), x1), x0)
-        return F.interpolate(self.head(y), size=x.shape[-2:], mode="bilinear", align_corners=False)
+        return self.head(self.d0(self.d1(self.d2(x3, x2), x1), x0))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return F.interpolate(self.half_logits(x), size=x.shape[-2:], mode="bilinear", align_corners=False)
 
 
 # ---------------------------------------------------------------------------------------------- inputs
@@ -85,10 +88,10 @@ def height_map(depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray) -> np.
     return depth * ray_z + np.float32(T_world_cam[2, 3])
 
 
-def make_input(rgb: np.ndarray, depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray) -> np.ndarray:
-    """(5, H, W) float32 network input for one image."""
+def make_input(rgb: np.ndarray, depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray, height: np.ndarray | None = None) -> np.ndarray:
+    """(5, H, W) float32 network input for one image (``height``: ``height_map`` if already computed)."""
     x = np.empty((IN_CHANNELS, *depth.shape), np.float32)
     x[:3] = rgb.transpose(2, 0, 1).astype(np.float32) * (1 / 255.0) - 0.5
     x[3] = (depth - DEPTH_MEAN) / DEPTH_STD
-    x[4] = np.clip(height_map(depth, K, T_world_cam) / HEIGHT_SCALE, -4.0, 8.0)
+    x[4] = np.clip((height_map(depth, K, T_world_cam) if height is None else height) / HEIGHT_SCALE, -4.0, 8.0)
     return x

@@ -1,0 +1,100 @@
+"""Instance post-processing: fragments cut apart by an occluder are joined, neighbours stay apart, a mislabelled
+patch of a larger face goes back to it; the top face ignores pixels above it; the class size prior."""
+
+import numpy as np
+
+from bt_disasm.perception.detection import detection_from_mask
+from bt_disasm.perception.learned.infer import instances_from_output
+
+CELL, MODULE = 6, 5  # class-map values (1 + class index)
+
+
+def _scene(h=60, w=80, floor=0.01):
+    return np.zeros((h, w), np.uint8), np.zeros((h, w), bool), np.full((h, w), floor, np.float32), np.zeros((h, w), bool)
+
+
+def test_fragments_split_by_an_arm_are_one_object():
+    cls, bnd, z, robot = _scene()
+    cls[10:50, 10:70] = MODULE
+    z[10:50, 10:70] = 0.05
+    robot[:, 35:45] = True  # an arm across the module, nearer the camera
+    cls[robot] = 0
+    z[robot] = 0.4
+    assert len(instances_from_output(cls, bnd)) == 2  # without heights: two fragments
+    inst = instances_from_output(cls, bnd, height=z, occluder=robot)
+    assert len(inst) == 1 and inst[0].mask.sum() == 40 * 50
+
+
+def test_neighbours_stay_apart():
+    # two stacks at one height with the floor visible between them, an arm over both
+    cls, bnd, z, robot = _scene()
+    cls[5:25, 10:70] = CELL
+    cls[30:55, 10:70] = CELL
+    z[cls > 0] = 0.05
+    robot[:, 35:45] = True
+    cls[robot] = 0
+    z[robot] = 0.4
+    inst = instances_from_output(cls, bnd, height=z, occluder=robot)
+    assert len(inst) == 2  # each stack joined across the arm, the stacks kept apart
+    assert all(i.mask[:27].any() != i.mask[28:].any() for i in inst)
+    # two touching cells split by the learned boundary, an arm across both: still two objects on each side
+    cls, bnd, z, robot = _scene()
+    cls[10:50, 10:70] = CELL
+    z[10:50, 10:70] = 0.05
+    bnd[28:32, 10:70] = True
+    robot[:, 35:45] = True
+    cls[robot] = 0
+    z[robot] = 0.4
+    inst = instances_from_output(cls, bnd, height=z, occluder=robot)
+    assert len(inst) == 2
+    assert all(i.mask[:30].any() != i.mask[31:].any() for i in inst)  # none spans the contact
+
+
+def test_mislabelled_patch_goes_back_to_its_face():
+    cls, bnd, z, _ = _scene()
+    cls[10:50, 10:70] = MODULE
+    z[10:50, 10:70] = 0.05
+    cls[20:26, 20:30] = 3  # a "cable" patch on the module face, at the module's height
+    inst = instances_from_output(cls, bnd, height=z)
+    assert len(inst) == 1 and inst[0].class_index == MODULE - 1 and inst[0].mask.sum() == 40 * 60
+    z[20:26, 20:30] = 0.058  # a real cable lies on the module: a height step
+    inst = instances_from_output(cls, bnd, height=z)
+    assert sorted(i.class_index for i in inst) == [2, MODULE - 1]
+
+
+def test_top_face_ignores_pixels_above_it():
+    K = np.array([[200.0, 0, 40], [0, 200.0, 30], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # looking straight down from 1 m
+    T[2, 3] = 1.0
+    depth = np.full((60, 80), 0.95, np.float32)  # the face at z = 0.05
+    mask = np.zeros((60, 80), bool)
+    mask[20:40, 20:50] = True
+    clean = detection_from_mask(mask, depth, K, T, "battery_module", 1.0, "r")
+    mask[20:30, 50] = True
+    depth[20:30, 50] = 0.7  # a few pixels on the edge of something carried over it, 25 cm higher
+    det = detection_from_mask(mask, depth, K, T, "battery_module", 1.0, "r")
+    assert det is not None and abs(det.top_z - 0.05) < 1e-3
+    assert np.allclose(det.footprint[:4], clean.footprint[:4], atol=1e-3)
+
+
+def test_size_prior_drops_narrow_faces():
+    from bt_disasm.perception.learned import LearnedPerception
+    from bt_disasm.perception.learned.infer import Instance
+    from bt_disasm.sim.camera import CameraImage
+
+    perc = LearnedPerception(threads=1, min_top_width={"battery_top": 0.15})
+    K = np.array([[200.0, 0, 160], [0, 200.0, 120], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    T[2, 3] = 1.0
+    depth = np.full((240, 320), 0.88, np.float32)
+    seg = np.full((240, 320), -1, np.int32)
+    img = CameraImage(np.zeros((240, 320, 3), np.uint8), depth, seg, seg, K, T, "r", 0.0)
+    strip = np.zeros((240, 320), bool)
+    strip[50:150, 100:104] = True  # ~2 cm wide: a rim, not a cover
+    wide = np.zeros((240, 320), bool)
+    wide[20:220, 40:280] = True
+    assert perc.detection(Instance(0, strip, 0.9), img, None) is None
+    assert perc.detection(Instance(0, wide, 0.9), img, None) is not None
+    assert perc.detection(Instance(1, strip, 0.9), img, None) is not None  # screws may be that narrow
