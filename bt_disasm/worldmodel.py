@@ -39,6 +39,7 @@ class Track:
     last_seen: float
     observations: int = 1
     partial: bool = False
+    occluded: bool = False  # its best view so far was partly hidden by something above it
     state: TrackState = TrackState.DETECTED
     owner: str | None = None
     misses: int = 0
@@ -62,6 +63,11 @@ class Track:
         R = np.array([[c, -s], [s, c]])
         half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
         return half @ R.T + np.array([cx, cy])
+
+
+def _view_quality(v) -> int:
+    """2: whole view, 1: partial (image border, beside a robot), 0: hidden in part by something above it."""
+    return 0 if v.occluded else (1 if v.partial else 2)
 
 
 def footprint_overlap(a: Track, b: Track) -> float:
@@ -125,21 +131,22 @@ class WorldModel:
                     first_seen=t,
                     last_seen=t,
                     partial=d.partial,
+                    occluded=d.occluded,
                     cameras={d.camera},
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
             else:
-                if tr.state == TrackState.DETECTED and (not d.partial or tr.partial):
-                    # complete views replace partial ones; complete views are averaged
-                    n = tr.observations
-                    if tr.partial and not d.partial:
-                        n = 0
+                quality, mine = _view_quality(d), _view_quality(tr)
+                if tr.state == TrackState.DETECTED and quality >= mine:
+                    # better views replace worse ones (unhidden over hidden, whole over partial); equal ones
+                    # are averaged
+                    n = tr.observations if quality == mine else 0
                     w = 1.0 / (n + 1)
                     tr.grasp_point = (1 - w) * tr.grasp_point + w * d.grasp_point
                     tr.top_z = (1 - w) * tr.top_z + w * d.top_z
                     tr.footprint = d.footprint if n == 0 else tr.footprint
-                    tr.partial = d.partial
+                    tr.partial, tr.occluded = d.partial, d.occluded
                 tr.observations += 1
                 tr.last_seen = t
                 tr.confidence = max(tr.confidence, d.score)

@@ -16,6 +16,7 @@ import numpy as np
 TOP_BAND_M = 0.004  # points within this of the top surface belong to it
 MIN_TOP_PIXELS = 12
 MIN_TOP_EXTENT_M = 0.008
+OCCLUDER_ABOVE_M = 0.05  # a neighbouring pixel this much higher than the top face is something in front of it
 # PyBullet's TinyRenderer puts pixel (u, v) at this offset from the pinhole model with the principal point at
 # (W/2, H/2); measured on rendered boxes (tests/perception/test_oracle.py keeps it honest).
 PIXEL_OFFSET_UV = (0.0, 1.0)  # a vertical side face has ~0 extent across; a screw head is 18 mm
@@ -35,6 +36,7 @@ class Detection:
     top_z: float
     pixels: int
     partial: bool  # touches the image border or a robot: geometry may be incomplete
+    occluded: bool = False  # something well above it (an arm, a carried object) hides part of it
     instance_hint: int | None = None  # oracle only: the simulator's body id (never used for association)
     mask: np.ndarray | None = field(default=None, repr=False)
 
@@ -62,15 +64,18 @@ def detection_from_mask(
 ) -> Detection | None:
     """A Detection from a boolean mask, or None if no usable top face is visible.
 
-    ``blocked`` marks pixels of things that may occlude (robots): a mask touching them, or the image border,
-    is flagged ``partial``.
+    ``blocked`` marks pixels of things that may occlude (robots): a mask touching them or the image border is
+    flagged ``partial``. One beside anything well above its top face (an arm, a carried object) is also
+    ``occluded``: its footprint and grasp point are likely those of the visible part only.
     """
     vs, us = np.nonzero(mask)
     if len(us) < MIN_TOP_PIXELS:
         return None
     pts = deproject(us.astype(np.float64), vs.astype(np.float64), depth[vs, us].astype(np.float64), K, T_world_cam)
     z_top = float(np.percentile(pts[:, 2], 98))
-    top = pts[pts[:, 2] >= z_top - TOP_BAND_M]
+    # the band around the top height, bounded above too: a few mask pixels on something higher (the edge of a
+    # carried object or an arm passing over) must not widen the top face
+    top = pts[np.abs(pts[:, 2] - z_top) <= TOP_BAND_M]
     if len(top) < MIN_TOP_PIXELS:
         return None
     rect = cv2.minAreaRect(top[:, :2].astype(np.float32) * 1000.0)  # mm for numerical comfort
@@ -79,10 +84,14 @@ def detection_from_mask(
         return None  # a side face, not a surface a cup can grip
     h, w = mask.shape
     partial = bool(us.min() == 0 or vs.min() == 0 or us.max() == w - 1 or vs.max() == h - 1)
-    if blocked is not None and not partial:
-        ring = cv2.dilate(mask.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool) & ~mask
-        partial = bool((ring & blocked).any())
     top_z = float(np.median(top[:, 2]))
+    ring = cv2.dilate(mask.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool) & ~mask
+    if blocked is not None and not partial:
+        partial = bool((ring & blocked).any())
+    rv, ru = np.nonzero(ring)
+    rz = deproject(ru.astype(np.float64), rv.astype(np.float64), depth[rv, ru].astype(np.float64), K, T_world_cam)[:, 2]
+    occluded = bool((rz > top_z + OCCLUDER_ABOVE_M).any())
+    partial = partial or occluded
     yaw = float(np.deg2rad(ang))
     return Detection(
         object_class=object_class,
@@ -95,6 +104,7 @@ def detection_from_mask(
         top_z=top_z,
         pixels=int(len(us)),
         partial=partial,
+        occluded=occluded,
         instance_hint=instance_hint,
         mask=mask,
     )
