@@ -20,8 +20,9 @@ from bt_disasm.sim.world import Box, create_static_boxes, load_arm
 from bt_disasm.worldmodel import Track, WorldModel
 
 GROUP_STATIC, GROUP_ROBOT, GROUP_HELD = 1, 2, 4
-HELD_DEPTH_M = 0.03
-_JOINTS = list(range(6))  # assumed thickness of a held object below the cup (the camera sees only its top)
+HELD_DEPTH_M = 0.03  # assumed thickness of a held object below the cup (the camera sees only its top)
+HELD_TOUCHES = ("wrist_3_link", "flange", "tool_body", "tool_link")  # links that hold the object
+_JOINTS = list(range(6))
 
 
 @dataclass
@@ -36,10 +37,15 @@ class _Arm:
 
 
 def joint_bounds(home_q) -> tuple[np.ndarray, np.ndarray]:
-    """One turn around the home posture per joint (inside +-2 pi), so a plan never goes the long way round."""
+    """One turn around the home posture per joint (inside +-2 pi), so a plan never goes the long way round.
+
+    The elbow is the exception: it cannot pass +-pi (the forearm would go through the upper arm), so an
+    IK solution with the elbow bent the other way must stay in (-pi, pi), not be wrapped past pi where no
+    path reaches it."""
     home = np.asarray(home_q, dtype=float)
     lo = np.maximum(home - math.pi, -2 * math.pi)
     hi = np.minimum(home + math.pi, 2 * math.pi)
+    lo[2], hi[2] = -math.pi, math.pi
     lo[5], hi[5] = -2 * math.pi, 2 * math.pi
     return lo, hi
 
@@ -53,6 +59,7 @@ class PlanningScene:
         self._filter(self.static_body, GROUP_STATIC, GROUP_ROBOT | GROUP_HELD)
         self.arms: dict[str, _Arm] = {}
         self.held: dict[str, tuple[int, np.ndarray]] = {}  # robot -> (body, T_tool_obj)
+        self._held_touching: dict[str, set[int]] = {}  # robot -> its links the held object may touch
         self._q: dict[str, np.ndarray] = {}
         for name, xyz, yaw, home in robots:
             body, links = load_arm(c, xyz, yaw, self_collision=True)
@@ -136,9 +143,17 @@ class PlanningScene:
         T_obj[:3, 3] = [cx, cy, track.top_z - 0.004 - HELD_DEPTH_M / 2]
         self.held[robot] = (body, np.linalg.inv(T_tool) @ T_obj)
         self.set_q(robot, q_now)
+        # the held object may touch the cup and what touches it at the grasp; any other link of its own
+        # arm must stay clear of it (a big cover swung through the forearm would be torn off the cup)
+        arm = self.arms[robot]
+        touching = {arm.links[n] for n in HELD_TOUCHES if n in arm.links}
+        p.performCollisionDetection(physicsClientId=c)
+        touching |= {pt[4] for pt in p.getContactPoints(bodyA=body, bodyB=arm.body, physicsClientId=c)}
+        self._held_touching[robot] = touching
 
     def detach(self, robot: str) -> None:
         h = self.held.pop(robot, None)
+        self._held_touching.pop(robot, None)
         if h is not None:
             p.removeBody(h[0], physicsClientId=self.client)
 
@@ -173,8 +188,10 @@ class PlanningScene:
                     if (min(la, lb), max(la, lb)) in arm.disabled:
                         continue
                     limit = 0.0
-                elif other == held_body or (body == held_body and other == arm.body):
-                    continue  # the held object and its own arm
+                elif other == held_body and la in self._held_touching[robot]:
+                    continue  # the held object and the cup holding it
+                elif body == held_body and other == arm.body:
+                    continue  # seen from the arm's side above
                 elif body == arm.body and other == self.static_body and la == -1:
                     continue  # the base sits on the table
                 else:
