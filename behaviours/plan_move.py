@@ -15,6 +15,7 @@ from .base import ROBOT_PORT, DisasmBehaviour
 GOALS = ("pregrasp", "drop", "home")
 RETRY_S = 0.3  # after a conflict with where another robot will rest, look again this much later
 RETRY_FOR_S = 20.0
+UNREACHABLE_FOR_S = 3.0  # a target this robot could not reach is left to others (or later) this long
 
 
 def stack_bodies(sv, track) -> frozenset[int]:
@@ -55,6 +56,8 @@ class PlanMove(DisasmBehaviour):
             self.feedback_message = f"waiting: {e}"
         except (MotionError, KeyError) as e:
             self._error = str(e)
+            if self.get_input("goal") == "pregrasp":
+                self.sv.unreachable[(self.robot, self.get_input("target"))] = self.now + UNREACHABLE_FOR_S
 
     def _goal_q(self, goal: str) -> np.ndarray:
         sv, robot = self.sv, self.robot

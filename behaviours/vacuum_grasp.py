@@ -43,6 +43,8 @@ class VacuumGrasp(DisasmBehaviour):
         # the target and what lies under it may be touched by the cup / held object on the vertical moves
         self._ignore = stack_bodies(sv, self._track)
         T = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
+        self._above = T  # where the approach starts: the way back out if the cup finds nothing
+        self._reason = None
         goal = pose_matrix(self._track.grasp_point + np.array([0, 0, HOVER_M]), T[:3, :3])
         self._start(lambda: sv.motion.cartesian(robot, [goal], self._ignore, "approach"), "approach")
 
@@ -86,7 +88,12 @@ class VacuumGrasp(DisasmBehaviour):
             gripper = sv.grippers[robot]
             touched = gripper.sense()
             if touched is None or not gripper.attach(touched):
-                return self.fail("no contact at the suction cup")
+                # back out the way it came: left hovering in the pack, every later plan would start in
+                # collision with the perceived target
+                self._reason = "no contact at the suction cup"
+                self._phase = "retreat"
+                self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
+                return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
             tr = self._track
             tr.object_name = touched
             T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
@@ -112,6 +119,8 @@ class VacuumGrasp(DisasmBehaviour):
             # straight up out of its resting place: the held object cannot hit what it rested on
             self._start(lambda: sv.motion.cartesian(robot, [up], frozenset(), "lift", check_held=False), "lift")
             return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
+        if self._phase == "retreat":
+            return self.fail(self._reason)
         if self._phase == "lift":
             self._phase = "twist"
             self._start(lambda: sv.motion.cartesian(robot, [self._twist], frozenset(), "twist"), "twist", optional=True)

@@ -48,6 +48,9 @@ class Services:
     current: dict[str, ObjectRecord] = field(default_factory=dict)  # robot -> record being worked on
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (time, level, text)
     last_frames: dict[str, Any] = field(default_factory=dict)  # robot -> (image, detections)
+    # (robot, track id) -> sim time until which that robot does not try that target again (it found no way
+    # to reach it: another arm rests over it, or its neighbours block every approach)
+    unreachable: dict[tuple[str, int], float] = field(default_factory=dict)
 
     def log(self, level: str, text: str) -> None:
         self.events.append((self.world.time, level, text))

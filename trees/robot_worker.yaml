@@ -1,6 +1,7 @@
 # One robot's work loop (instantiated once per robot by PerRobot, in the robot's blackboard namespace).
 # Each cycle: look (the paper refreshes vision before every move), pick the best target, claim it, move
-# above it, grasp it, carry it to its bin, drop it, go home. If no target can be taken, give back any
+# above it, grasp it, carry it to its bin, drop it, go home. A robot still holding something (its move to
+# the bin failed) picks nothing new: it keeps trying to put the object away first. If no target can be taken, give back any
 # claim (putting away anything still held), go home, and wait while work remains (another robot may
 # uncover more); stop when none is left.
 trees:
@@ -26,6 +27,10 @@ trees:
                           name: pick_and_place
                           memory: true
                           children:
+                            - Inverter:
+                                name: hands_free
+                                child:
+                                  Holding: {name: still_holding, robot: "{robot}"}
                             - RankTargets: {name: rank, robot: "{robot}", target: "{target}", precedence: "{precedence}"}
                             - ReserveZone: {name: reserve, robot: "{robot}", target: "{target}", zones: "{zones}", hold: "{hold}"}
                             - PlanMove: {name: to_pregrasp, robot: "{robot}", goal: pregrasp, target: "{target}"}
