@@ -65,11 +65,13 @@ class VacuumGripper:
         )
         p.changeConstraint(cid, maxForce=2000, physicsClientId=w.client)
         w.attached[self.robot] = (name, cid)
+        w.carry_rel[self.robot] = (rel_pos, rel_R)
         return True
 
     def release(self) -> str | None:
         w = self.world
         a = w.attached.pop(self.robot, None)
+        w.carry_rel.pop(self.robot, None)
         if a is None:
             return None
         p.removeConstraint(a[1], physicsClientId=w.client)

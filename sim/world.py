@@ -19,7 +19,7 @@ from bt_disasm.config import CellConfig, ObjectSpec, PackConfig
 from bt_disasm.resources import asset_path
 
 from .controller import MotionController
-from .kinematics import ArmKinematics, quat_from_matrix, rot_z
+from .kinematics import ArmKinematics, matrix_from_quat, quat_from_matrix, rot_z
 from .urdf import JOINT_NAMES
 
 URDF = "urdf/ur10_vg10.urdf"
@@ -200,6 +200,9 @@ class World:
             for held in spec.holds:
                 self._holders.setdefault(held, []).append(spec.name)
         self.attached: dict[str, tuple[str, int]] = {}  # robot -> (object, constraint)
+        # robot -> held object's pose in the tool frame: carried objects follow the cup rigidly every physics
+        # step (a constraint against a teleported kinematic arm lags and lets a big cover swing loose)
+        self.carry_rel: dict[str, tuple[np.ndarray, np.ndarray]] = {}
 
     # ------------------------------------------------------------------ robots
     def _set_q(self, robot: SimRobot, q) -> None:
@@ -263,6 +266,18 @@ class World:
             if o.still_steps >= int(0.25 * self.cell.physics_hz):
                 self.freeze(name)
 
+    def _carry(self) -> None:
+        for robot, (name, _) in self.attached.items():
+            rel = self.carry_rel.get(robot)
+            if rel is None:
+                continue
+            tool_pos, tool_q = self.link_pose(robot, "tool_link")
+            Rt = matrix_from_quat(tool_q)
+            pos, R = np.asarray(tool_pos) + Rt @ rel[0], Rt @ rel[1]
+            body = self.objects[name].body
+            p.resetBasePositionAndOrientation(body, pos.tolist(), quat_from_matrix(R).tolist(), physicsClientId=self.client)
+            p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+
     # ------------------------------------------------------------------ time
     def step(self, dt: float) -> None:
         """Advance sim time by ``dt`` (a whole number of physics steps): robots follow their trajectories."""
@@ -274,6 +289,7 @@ class World:
                 q = r.controller.q_at(t)
                 if not np.array_equal(q, r.q):
                     self._set_q(r, q)
+            self._carry()
             p.stepSimulation(physicsClientId=c)
             self.time = t
             self.steps += 1
