@@ -21,7 +21,8 @@ YIELD_WEIGHT = 0.5  # how strongly a robot leaves a target to another robot that
 class RankTargets(DisasmBehaviour):
     """``precedence: class`` is the paper's rule (nothing of a lower class while a higher one remains);
     ``physical`` makes every uncovered object a candidate, ordered by class priority, distance and by how much
-    nearer another robot is (so robots keep to their side and none idles while reachable work remains)."""
+    nearer another robot is (so robots keep to their side and none idles while reachable work remains). A robot
+    only takes objects it has a bin for."""
 
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
@@ -49,17 +50,25 @@ class RankTargets(DisasmBehaviour):
             rank = priority.get(t.object_class, len(priority))
             if t.state != TrackState.DETECTED or (mode == "class" and rank != top):
                 continue
+            if sv.unreachable.get((self.robot, t.id), -1.0) > self.now:
+                continue  # this robot just failed to reach it: try the next best one
+            if t.occluded:
+                continue  # seen only in part behind an arm or a carried object: wait for a clear view
             if sv.model.covered(t) or np.linalg.norm(t.grasp_point - shoulder) > reach:
                 continue
+            if not sv.cell.has_bin(self.robot, t.object_class):
+                continue  # nowhere to put it: a robot with a bin for that class will take it
             out.append(t)
         base = np.array(rc.base_xyz)
-        others = [np.array(r.base_xyz) for r in sv.cell.robots if r.name != self.robot]
+        others = [r for r in sv.cell.robots if r.name != self.robot]
 
         def cost(t) -> tuple:
             mine = math.dist(t.grasp_point, base)
             if mode == "class":
                 return (mine, t.id)
-            nearest_other = min((math.dist(t.grasp_point, o) for o in others), default=math.inf)
+            nearest_other = min(
+                (math.dist(t.grasp_point, o.base_xyz) for o in others if sv.cell.has_bin(o.name, t.object_class)), default=math.inf
+            )
             c = priority.get(t.object_class, len(priority)) * CLASS_STEP_M + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other)
             return (round(c, 9), t.id)
 

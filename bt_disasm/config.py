@@ -86,13 +86,15 @@ class CellConfig:
         raise KeyError(f"no robot '{name}' in cell {self.name} (robots: {', '.join(x.name for x in self.robots)})")
 
     def bin_for(self, robot: str, object_class: str) -> BinConfig:
+        """The robot's own bin for the class (a robot never carries into another robot's bin: that is where
+        the other works)."""
         mine = [b for b in self.bins if b.object_class == object_class and b.robot == robot]
-        if mine:
-            return mine[0]
-        shared = [b for b in self.bins if b.object_class == object_class]
-        if not shared:
-            raise KeyError(f"cell {self.name} has no bin for class '{object_class}'")
-        return shared[0]
+        if not mine:
+            raise KeyError(f"cell {self.name} has no bin for class '{object_class}' for robot {robot}")
+        return mine[0]
+
+    def has_bin(self, robot: str, object_class: str) -> bool:
+        return any(b.object_class == object_class and b.robot == robot for b in self.bins)
 
 
 @dataclass(frozen=True)
