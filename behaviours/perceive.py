@@ -34,6 +34,8 @@ class Perceive(DisasmBehaviour):
                 return False
             if image.seg_body[v, u] in sv.perception.robot_bodies:
                 return False
+            if track.occluded:
+                return True  # only ever seen half hidden, and not found again with a clear view: a phantom
             return bool(image.depth_m[v, u] > pc[2] + 0.01)
 
         touched = sv.model.update(detections, sv.world.time, tools, missed)

@@ -73,7 +73,7 @@ class CellConfig:
     acceleration_scaling: float = 1.0
     acceleration_rad_s2: float = 2.5  # per joint, before scaling (URScript movej default is 1.4)
     safety_distance_m: float = 0.03
-    perception: str = "oracle"
+    perception: str = "learned"
     planner: str = "RRTConnect"
     approach_height_m: float = 0.10
     lift_height_m: float = 0.12
@@ -262,7 +262,7 @@ def load_cell(value: str | Path) -> CellConfig:
         acceleration_scaling=float(r.get("acceleration_scaling", 1.0, num)),
         acceleration_rad_s2=float(r.get("acceleration_rad_s2", 2.5, num)),
         safety_distance_m=float(r.get("safety_distance_m", 0.03, num)),
-        perception=r.get("perception", "oracle", str),
+        perception=r.get("perception", "learned", str),
         planner=r.get("planner", "RRTConnect", str),
         approach_height_m=float(r.get("approach_height_m", 0.10, num)),
         lift_height_m=float(r.get("lift_height_m", 0.12, num)),

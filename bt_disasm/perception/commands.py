@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 from pathlib import Path
 
@@ -250,7 +251,10 @@ def register(sub) -> None:
     e.add_argument("--seed", type=int, default=DEFAULT_EVAL_SEED)
     e.add_argument("--count", type=int, default=DEFAULT_EVAL_COUNT)
     e.add_argument("--limit", type=int, default=None, help="only the first N images")
-    e.add_argument("--threads", type=int, default=1)
+    e.add_argument(
+        "--threads", type=int, default=os.cpu_count() or 1,
+        help="torch threads (default: every core, as a perception process of its own would use them; episodes use 1)",
+    )
     e.add_argument("--report", default=None, help="JSON report path; plots are written next to it")
     e.add_argument("--quiet", action="store_true")
     e.set_defaults(func=_eval_cmd)
