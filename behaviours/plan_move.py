@@ -7,7 +7,8 @@ import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
-from bt_disasm.planning.errors import ConflictError, MotionError
+from bt_disasm.planning.errors import BlockedError, ConflictError, MotionError
+from bt_disasm.planning.scene import HELD_DEPTH_M
 from bt_disasm.worldmodel import footprint_overlap
 
 from .base import ROBOT_PORT, DisasmBehaviour
@@ -16,6 +17,7 @@ GOALS = ("pregrasp", "drop", "home")
 RETRY_S = 0.3  # after a conflict with where another robot will rest, look again this much later
 RETRY_FOR_S = 20.0
 UNREACHABLE_FOR_S = 3.0  # a target this robot could not reach is left to others (or later) this long
+BLOCKED_FOR_S = 0.5  # ... and this long when only other robots were in the way (they move on)
 
 
 def stack_bodies(sv, track) -> frozenset[int]:
@@ -24,6 +26,36 @@ def stack_bodies(sv, track) -> frozenset[int]:
     scene = sv.motion.scene
     ids = [t.id for t in sv.model.active() if t.id == track.id or footprint_overlap(t, track) > 0.2]
     return frozenset(scene.track_bodies[i] for i in ids if i in scene.track_bodies)
+
+
+HOVER_M = 0.002  # the grasp stops this far above the perceived surface: the cup seals without pressing
+
+
+def lift_top_z(sv, grasp_tool_z: float) -> float:
+    """Tool height after the lift: high enough that the held object (assumed HELD_DEPTH_M deep) clears the
+    tray walls when it turns."""
+    return max(grasp_tool_z + sv.cell.lift_height_m, sv.pack.tray_top_z + HELD_DEPTH_M + 0.05)
+
+
+def pick_corridor(sv, robot: str, track, q_pre: np.ndarray, T_pre: np.ndarray, ignore: frozenset[int]):
+    """The vertical moves a pick from the pregrasp ``q_pre`` will make, as configurations at the grasp and at
+    the top of the lift plus the column the object rises through; None if either end is unreachable or in
+    collision (``ignore``: the target and what it rests on)."""
+    motion = sv.motion
+    T_grasp = T_pre.copy()
+    T_grasp[2, 3] = track.grasp_point[2] + HOVER_M
+    q_grasp = motion.near_ik(robot, T_grasp, q_pre, ignore)
+    if q_grasp is None:
+        return None
+    T_lift = T_grasp.copy()
+    T_lift[2, 3] = lift_top_z(sv, T_grasp[2, 3])
+    q_lift = motion.near_ik(robot, T_lift, q_grasp, ignore)
+    if q_lift is None:
+        return None
+    cx, cy, sx, sy, yaw = track.footprint
+    rise = T_lift[2, 3] - T_grasp[2, 3]
+    column = (cx, cy, sx, sy, yaw, track.top_z - HELD_DEPTH_M, track.top_z + rise)
+    return [q_grasp, q_lift], column
 
 
 class PlanMove(DisasmBehaviour):
@@ -44,6 +76,14 @@ class PlanMove(DisasmBehaviour):
         self._planned = False
         self._retry_at = self.now
         self._give_up_at = self.now + RETRY_FOR_S
+        self._corridor = None
+        if self.get_input("goal") == "pregrasp":
+            self.sv.motion.scene.release(self.robot)
+
+    def terminate(self, new_status: py_trees.common.Status) -> None:
+        # a pregrasp reached keeps its pick corridor for VacuumGrasp; any other end gives it back
+        if self.get_input("goal") == "pregrasp" and new_status != py_trees.common.Status.SUCCESS and self.services is not None:
+            self.sv.motion.scene.release(self.robot)
 
     def _try_plan(self) -> None:
         try:
@@ -57,7 +97,8 @@ class PlanMove(DisasmBehaviour):
         except (MotionError, KeyError) as e:
             self._error = str(e)
             if self.get_input("goal") == "pregrasp":
-                self.sv.unreachable[(self.robot, self.get_input("target"))] = self.now + UNREACHABLE_FOR_S
+                hold_off = BLOCKED_FOR_S if isinstance(e, BlockedError) else UNREACHABLE_FOR_S
+                self.sv.unreachable[(self.robot, self.get_input("target"))] = self.now + hold_off
 
     def _goal_q(self, goal: str) -> np.ndarray:
         sv, robot = self.sv, self.robot
@@ -69,13 +110,16 @@ class PlanMove(DisasmBehaviour):
         if goal == "pregrasp":
             point = tr.grasp_point + np.array([0.0, 0.0, sv.cell.approach_height_m])
             ignore = stack_bodies(sv, tr)
+            others = motion.others_rest(robot)
 
-            def approach_clear(q, T) -> bool:  # the descent below this pose must be free too
-                Tg = T.copy()
-                Tg[2, 3] = tr.grasp_point[2] + 0.002
-                return motion.pose_reachable(robot, Tg, q, ignore)
+            def corridor_clear(q, T) -> bool:  # the descent below this pose and the lift must be free too
+                corridor = pick_corridor(sv, robot, tr, q, T, ignore)
+                if corridor is None or motion.scene.claim_blocked(robot, *corridor, others, motion.opts.robot_margin):
+                    return False
+                self._corridor = corridor
+                return True
 
-            return motion.ik_goal(robot, motion.tool_poses_down(robot, point, tr.footprint[4]), q_ref, accept=approach_clear)
+            return motion.ik_goal(robot, motion.tool_poses_down(robot, point, tr.footprint[4]), q_ref, accept=corridor_clear)
         if goal == "drop":
             b = sv.cell.bin_for(robot, tr.object_class)
             # release low over the bin (the cell's clearance above its walls) so nothing bounces out
@@ -96,7 +140,10 @@ class PlanMove(DisasmBehaviour):
         if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
             return None
         traj = motion.plan_to(robot, goal_q, goal, planner=self.get_input("planner") or None)
-        return motion.commit(robot, traj, goal)
+        segment = motion.commit(robot, traj, goal)
+        if goal == "pregrasp" and self._corridor is not None:
+            motion.scene.claim(robot, *self._corridor)  # the others keep out of the coming descent and lift
+        return segment
 
     def update(self) -> py_trees.common.Status:
         if not self._planned and self._error is None and self.now >= self._retry_at:

@@ -23,7 +23,7 @@ class WaitSim(DisasmBehaviour):
 
 
 class ReleaseReservations(DisasmBehaviour):
-    """Give back this robot's claims on objects it does not hold, and its zones."""
+    """Give back this robot's claims on objects it does not hold, its pick corridor, and its zones."""
 
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}
@@ -31,6 +31,7 @@ class ReleaseReservations(DisasmBehaviour):
     def update(self) -> py_trees.common.Status:
         sv = self.sv
         sv.reservations.release_claims(self.robot, self.now)
+        sv.motion.scene.release(self.robot)  # and any pick corridor
         if sv.grippers[self.robot].held is None:
             sv.reservations.release_zones(self.robot, self.now)
         rec = sv.current.get(self.robot)

@@ -9,14 +9,11 @@ import py_trees
 from py_trees.ports import PortInformation
 
 from bt_disasm.planning.errors import ConflictError, MotionError
-from bt_disasm.planning.scene import HELD_DEPTH_M
 from bt_disasm.sim.kinematics import pose_matrix
 from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
-from .plan_move import RETRY_FOR_S, RETRY_S, stack_bodies
-
-HOVER_M = 0.002  # stop this far above the perceived surface: the cup seals without pressing
+from .plan_move import HOVER_M, RETRY_FOR_S, RETRY_S, lift_top_z, stack_bodies
 
 
 class VacuumGrasp(DisasmBehaviour):
@@ -47,6 +44,10 @@ class VacuumGrasp(DisasmBehaviour):
         self._reason = None
         goal = pose_matrix(self._track.grasp_point + np.array([0, 0, HOVER_M]), T[:3, :3])
         self._start(lambda: sv.motion.cartesian(robot, [goal], self._ignore, "approach"), "approach")
+
+    def terminate(self, new_status: py_trees.common.Status) -> None:
+        if self.services is not None:  # the pick corridor claimed with the pregrasp is done with
+            self.sv.motion.scene.release(self.robot)
 
     def _start(self, make, label: str, optional: bool = False) -> None:
         """Plan and commit a Cartesian segment; wait (RUNNING) while it conflicts with where others rest."""
@@ -91,6 +92,9 @@ class VacuumGrasp(DisasmBehaviour):
                 # back out the way it came: left hovering in the pack, every later plan would start in
                 # collision with the perceived target
                 self._reason = "no contact at the suction cup"
+                # the cup was where the track says the top face is and felt nothing: that track is wrong (a
+                # stale or misplaced detection); if the object is there, the next look makes a fresh track
+                sv.model.set_state(self._track.id, TrackState.LOST)
                 self._phase = "retreat"
                 self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
                 return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
@@ -108,8 +112,7 @@ class VacuumGrasp(DisasmBehaviour):
             kin = sv.motion.scene.arms[robot].kin
             T = kin.tool_pose(q)
             up = T.copy()
-            # high enough that the held object (assumed HELD_DEPTH_M deep) clears the tray walls when it turns
-            up[2, 3] = max(T[2, 3] + sv.cell.lift_height_m, sv.pack.tray_top_z + HELD_DEPTH_M + 0.05)
+            up[2, 3] = lift_top_z(sv, T[2, 3])
             twist = up.copy()
             a = math.radians(self.get_input("twist_deg"))
             Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])

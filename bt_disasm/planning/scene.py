@@ -3,7 +3,9 @@
 Why a separate client: planning must not disturb the simulation of record, and it must see the world the
 robots *believe in*: fixtures from the cell file, objects as perceived tracks (boxes from the top face down
 to the tray floor: conservative where the camera cannot see), other robots where they will rest, and held
-objects attached to their tool. Self-collision pairs that always touch are disabled by sampling, as MoveIt's
+objects attached to their tool, and the pick corridors the others have claimed (ghost arms at the grasp and
+at the top of the lift, and the column the lifted object rises through), so no robot parks where another is
+about to descend and lift. Self-collision pairs that always touch are disabled by sampling, as MoveIt's
 setup assistant does.
 """
 
@@ -19,7 +21,7 @@ from bt_disasm.sim.kinematics import ArmKinematics, quat_from_matrix, rot_z
 from bt_disasm.sim.world import Box, create_static_boxes, load_arm
 from bt_disasm.worldmodel import Track, WorldModel
 
-GROUP_STATIC, GROUP_ROBOT, GROUP_HELD = 1, 2, 4
+GROUP_STATIC, GROUP_ROBOT, GROUP_HELD, GROUP_GHOST = 1, 2, 4, 8
 HELD_DEPTH_M = 0.03  # assumed thickness of a held object below the cup (the camera sees only its top)
 HELD_TOUCHES = ("wrist_3_link", "flange", "tool_body", "tool_link")  # links that hold the object
 _JOINTS = list(range(6))
@@ -34,6 +36,7 @@ class _Arm:
     lower: np.ndarray
     upper: np.ndarray
     disabled: set[tuple[int, int]]
+    base: tuple[list[float], list[float]]  # base position, orientation (for ghosts)
 
 
 def joint_bounds(home_q) -> tuple[np.ndarray, np.ndarray]:
@@ -65,11 +68,16 @@ class PlanningScene:
             body, links = load_arm(c, xyz, yaw, self_collision=True)
             self._filter(body, GROUP_ROBOT, GROUP_STATIC | GROUP_ROBOT | GROUP_HELD)
             lo, hi = joint_bounds(home)
-            arm = _Arm(name, body, links, ArmKinematics.at(xyz, yaw), lo, hi, set())
+            base = (list(map(float, xyz)), quat_from_matrix(rot_z(yaw)).tolist())
+            arm = _Arm(name, body, links, ArmKinematics.at(xyz, yaw), lo, hi, set(), base)
             self.arms[name] = arm
             arm.disabled = self._always_colliding_pairs(arm)
             self.set_q(name, home)
         self.track_bodies: dict[int, int] = {}
+        self._ghost_arms: dict[str, list[int]] = {}  # robot -> ghost arm bodies (loaded once, parked when unused)
+        self.claims: dict[str, list[int]] = {}  # robot -> posed ghost bodies of its claimed pick corridor
+        self._claim_boxes: dict[str, int] = {}
+        self._claim_args: dict[str, tuple] = {}
         self._track_sig: dict[int, tuple] = {}
         self.checks = 0
 
@@ -157,6 +165,69 @@ class PlanningScene:
         if h is not None:
             p.removeBody(h[0], physicsClientId=self.client)
 
+    # ------------------------------------------------------------ pick corridors
+    def _ghost(self, robot: str, k: int) -> int:
+        pool = self._ghost_arms.setdefault(robot, [])
+        while len(pool) <= k:
+            arm = self.arms[robot]
+            body, _ = load_arm(self.client, arm.base[0], 0.0)
+            p.resetBasePositionAndOrientation(body, arm.base[0], arm.base[1], physicsClientId=self.client)
+            self._filter(body, GROUP_GHOST, 0)  # found only by explicit distance queries
+            pool.append(body)
+        return pool[k]
+
+    def claim(self, robot: str, qs: list[np.ndarray], column: tuple | None = None) -> None:
+        """Mark ``robot``'s coming vertical moves as taken: a ghost arm at each of ``qs`` and, if given, the
+        ``column`` (cx, cy, sx, sy, yaw, z_lo, z_hi) its held object rises through. Other robots' plans and
+        rests must keep clear of it until ``release``."""
+        self.release(robot)
+        c = self.client
+        bodies = []
+        for k, q in enumerate(qs):
+            g = self._ghost(robot, k)
+            p.resetBasePositionAndOrientation(g, *self.arms[robot].base, physicsClientId=c)
+            p.resetJointStatesMultiDof(g, _JOINTS, [[float(v)] for v in q], physicsClientId=c)
+            bodies.append(g)
+        if column is not None:
+            cx, cy, sx, sy, yaw, z_lo, z_hi = column
+            half = [sx / 2, sy / 2, max(0.002, (z_hi - z_lo) / 2)]
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+            box = p.createMultiBody(0, col, -1, [cx, cy, (z_lo + z_hi) / 2], quat_from_matrix(rot_z(yaw)).tolist(), physicsClientId=c)
+            self._filter(box, GROUP_GHOST, 0)
+            self._claim_boxes[robot] = box
+            bodies.append(box)
+        self.claims[robot] = bodies
+        self._claim_args[robot] = (qs, column)
+
+    def release(self, robot: str) -> None:
+        """Give the corridor back (the ghosts are parked out of the way)."""
+        for g in self._ghost_arms.get(robot, []):
+            p.resetBasePositionAndOrientation(g, [0.0, 0.0, -50.0], [0, 0, 0, 1], physicsClientId=self.client)
+        box = self._claim_boxes.pop(robot, None)
+        if box is not None:
+            p.removeBody(box, physicsClientId=self.client)
+        self.claims.pop(robot, None)
+        self._claim_args.pop(robot, None)
+
+    def claim_blocked(self, robot: str, qs: list[np.ndarray], column: tuple | None, others: dict[str, np.ndarray], margin: float) -> bool:
+        """Would this corridor come within ``margin`` of where the others (and what they hold) will rest, or of
+        corridors they have claimed?"""
+        mine = self._claim_args.get(robot)
+        self.claim(robot, qs, column)
+        try:
+            for n, oq in others.items():
+                self.set_q(n, oq)
+                theirs = [self.arms[n].body] + ([self.held[n][0]] if n in self.held else []) + self.claims.get(n, [])
+                for g in self.claims[robot]:
+                    for b in theirs:
+                        if p.getClosestPoints(g, b, margin, physicsClientId=self.client):
+                            return True
+            return False
+        finally:
+            self.release(robot)
+            if mine is not None:
+                self.claim(robot, *mine)
+
     # ------------------------------------------------------------ queries
     def state_valid(
         self,
@@ -166,9 +237,11 @@ class PlanningScene:
         ignore_bodies: frozenset[int] = frozenset(),
         robot_margin: float = 0.0,
         check_held: bool = True,
+        robots: bool = True,
     ) -> bool:
         """``robot`` at ``q`` is free of self, fixture, track and other-robot collisions (and so is what it
-        holds, unless ``check_held`` is off: a vertical lift out of a resting place cannot hit what is below)."""
+        holds, unless ``check_held`` is off: a vertical lift out of a resting place cannot hit what is below).
+        ``robots=False`` ignores the other robots altogether (is the pose blocked by them or by the cell?)."""
         self.checks += 1
         c = self.client
         arm = self.arms[robot]
@@ -179,10 +252,14 @@ class PlanningScene:
         p.performCollisionDetection(physicsClientId=c)
         bodies = [arm.body] + ([self.held[robot][0]] if robot in self.held and check_held else [])
         held_body = self.held[robot][0] if robot in self.held else None
+        ghosts = {g for gs in self.claims.values() for g in gs}
+        if not robots:
+            others = None
+            ghosts |= {a.body for n, a in self.arms.items() if n != robot} | {h[0] for n, h in self.held.items() if n != robot}
         for body in bodies:
             for pt in p.getContactPoints(bodyA=body, physicsClientId=c):
                 other, la, lb, dist = pt[2], pt[3], pt[4], pt[8]
-                if other in ignore_bodies:
+                if other in ignore_bodies or other in ghosts:
                     continue
                 if body == arm.body and other == arm.body:
                     if (min(la, lb), max(la, lb)) in arm.disabled:
@@ -199,10 +276,17 @@ class PlanningScene:
                 if dist < limit and self._confirm(body, other, la, lb, limit):
                     return False
         if others and robot_margin > 0:
+            # the same margin as the time-sampled check (min_robot_distance): arms and what they hold
             for n in others:
-                ob = self.arms[n].body
-                if p.getClosestPoints(arm.body, ob, robot_margin, physicsClientId=c):
+                theirs = [self.arms[n].body] + ([self.held[n][0]] if n in self.held else [])
+                if any(p.getClosestPoints(b, ob, robot_margin, physicsClientId=c) for b in bodies for ob in theirs):
                     return False
+        if others:
+            gap = max(robot_margin, self.clearance)
+            for n in others:
+                for g in self.claims.get(n, []):
+                    if any(p.getClosestPoints(b, g, gap, physicsClientId=c) for b in bodies):
+                        return False
         return True
 
     def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> bool:
