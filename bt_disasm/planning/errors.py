@@ -7,3 +7,8 @@ class MotionError(RuntimeError):
 
 class ConflictError(MotionError):
     """No start time clears the other robots' commitments yet (they will move on: try again later)."""
+
+
+class BlockedError(MotionError):
+    """No goal is free of the other robots (where they rest, what they hold, the corridors they claimed), though
+    one is free of everything else: the way opens when they move on."""

@@ -20,7 +20,7 @@ from bt_disasm.sim.controller import Segment
 from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
 from bt_disasm.sim.urdf import JOINT_VMAX
 
-from .errors import ConflictError, MotionError
+from .errors import BlockedError, ConflictError, MotionError
 from .ompl_planner import PlannerOptions, plan_joint_path
 from .scene import PlanningScene
 from .trajectory import Trajectory, time_parameterize
@@ -150,16 +150,18 @@ class MotionService:
         for q, T in cands:
             if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin) and (accept is None or accept(q, T)):
                 return q
+        if others and any(self.scene.state_valid(robot, q, None, ignore, robots=False) for q, _ in cands):
+            raise BlockedError(f"{robot}: every IK solution is blocked by another robot ({len(cands)} candidates)")
         raise MotionError(f"{robot}: no collision-free IK solution ({len(cands)} candidates)")
 
-    def pose_reachable(self, robot: str, T: np.ndarray, q_near, ignore: frozenset[int] = frozenset()) -> bool:
-        """A valid IK solution for ``T`` exists within a small joint step of ``q_near`` (same posture)."""
+    def near_ik(self, robot: str, T: np.ndarray, q_near, ignore: frozenset[int] = frozenset()) -> np.ndarray | None:
+        """The valid IK solution for ``T`` within a small joint step of ``q_near`` (same posture), or None."""
         arm = self.scene.arms[robot]
         others = self.others_rest(robot)
         for q in arm.kin.ik_tool_candidates(T, q_near, arm.lower, arm.upper)[:1]:
             if np.max(np.abs(q - q_near)) < 1.0 and self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
-                return True
-        return False
+                return q
+        return None
 
     # ------------------------------------------------------------------ planning
     def plan_to(self, robot: str, goal_q: np.ndarray, label: str, planner: str | None = None) -> Trajectory:
