@@ -95,10 +95,13 @@ class Episode:
             floor_z=oz + self.pack.tray.floor,
         )
         planner = opts.planner or self.cell.planner
-        # asymptotically optimal planners use their whole budget: bound them by validity checks, not wall
-        # time, so the same seed gives the same plan on any machine
+        # bound every query by validity checks, not wall time, so the same seed gives the same plan on any
+        # machine under any load (a query that fails by timing out would otherwise fail or not by CPU speed);
+        # asymptotically optimal planners use their whole budget, so theirs is smaller. The wall-time limit is
+        # only a backstop. PRM/PRMstar terminate on a helper thread and can only be timed.
         ao = planner in ("RRTstar", "BITstar", "InformedRRTstar", "SORRTstar", "PRMstar", "AORRTC", "FMT", "BFMT")
-        popts = PlannerOptions(planner=planner, time_limit_s=5.0 if ao else 0.5, attempts=2, max_validity_checks=3000 if ao else None)
+        checks = None if planner in ("PRM", "PRMstar") else (3000 if ao else 10000)
+        popts = PlannerOptions(planner=planner, time_limit_s=5.0 if ao or checks else 0.5, attempts=2, max_validity_checks=checks)
         mopts = MotionOptions(
             planner=popts,
             velocity_scaling=opts.velocity_scaling or self.cell.velocity_scaling,
