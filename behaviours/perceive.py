@@ -7,6 +7,8 @@ import py_trees
 
 from .base import ROBOT_PORT, DisasmBehaviour
 
+MISSED_BELOW_M = 0.005  # a surface this far below a track's top means it is gone (a leaf cell is 9.5 mm thick)
+
 
 class Perceive(DisasmBehaviour):
     """Render this robot's camera, detect objects (oracle or learned) and fuse them into ``/objects``."""
@@ -36,7 +38,7 @@ class Perceive(DisasmBehaviour):
                 return False
             if track.occluded:
                 return True  # only ever seen half hidden, and not found again with a clear view: a phantom
-            return bool(image.depth_m[v, u] > pc[2] + 0.01)
+            return bool(image.depth_m[v, u] > pc[2] + MISSED_BELOW_M)
 
         touched = sv.model.update(detections, sv.world.time, tools, missed)
         sv.last_frames[robot] = (image, detections)

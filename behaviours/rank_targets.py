@@ -16,12 +16,15 @@ from .base import ROBOT_PORT, DisasmBehaviour
 
 CLASS_STEP_M = 0.5  # with physical precedence, one class of priority weighs like this much extra distance
 YIELD_WEIGHT = 0.5  # how strongly a robot leaves a target to another robot that is nearer to it
+CROWD_RADIUS_M = 0.35  # targets this close to one another robot is picking crowd it (arms too close to work)
+CROWD_WEIGHT = 1.0
 
 
 class RankTargets(DisasmBehaviour):
     """``precedence: class`` is the paper's rule (nothing of a lower class while a higher one remains);
     ``physical`` makes every uncovered object a candidate, ordered by class priority, distance and by how much
-    nearer another robot is (so robots keep to their side and none idles while reachable work remains). A robot
+    nearer another robot is (so robots keep to their side and none idles while reachable work remains), and
+    away from the targets the others are picking (arms side by side over neighbouring stacks block each other). A robot
     only takes objects it has a bin for."""
 
     INPUT_PORTS = {
@@ -61,6 +64,7 @@ class RankTargets(DisasmBehaviour):
             out.append(t)
         base = np.array(rc.base_xyz)
         others = [r for r in sv.cell.robots if r.name != self.robot]
+        busy_at = [t.grasp_point[:2] for t in active if t.state in (TrackState.CLAIMED, TrackState.GRASPED) and t.owner != self.robot]
 
         def cost(t) -> tuple:
             mine = math.dist(t.grasp_point, base)
@@ -69,7 +73,8 @@ class RankTargets(DisasmBehaviour):
             nearest_other = min(
                 (math.dist(t.grasp_point, o.base_xyz) for o in others if sv.cell.has_bin(o.name, t.object_class)), default=math.inf
             )
-            c = priority.get(t.object_class, len(priority)) * CLASS_STEP_M + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other)
+            crowd = sum(max(0.0, CROWD_RADIUS_M - math.dist(t.grasp_point[:2], p)) for p in busy_at)
+            c = priority.get(t.object_class, len(priority)) * CLASS_STEP_M + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other) + CROWD_WEIGHT * crowd
             return (round(c, 9), t.id)
 
         out.sort(key=cost)

@@ -1,8 +1,9 @@
-# Three UR10s around the pack (west, east, south).
-# Each robot's bins lie in its own left-rear quadrant (where its home posture already points), within
-# about 125 degrees of pan from the pack, at least 0.3 m from any other robot's base, none overlapping; the
-# quadrants are one layout turned by 90 degrees. A robot takes only objects it has a bin for: ur10_1 has
-# the one cover bin (cover, leaf cells, screws), the others have module, cable, plate, leaf-cell and screw bins.
+# Three UR10s evenly around the pack (west, north-east, south-east: 120 degrees apart), so each faces its own
+# part of it: ur10_1 the two western leaf-cell stacks, ur10_2 and ur10_3 one eastern stack each.
+# Each robot's bins lie in its own left-rear sector (where its home posture already points): ur10_1's layout
+# turned with the robot, every bin axis-aligned, pushed apart until none overlap, within 1 m of its robot.
+# A robot takes only objects it has a bin for: ur10_1 has the one cover bin (cover, leaf cells, screws), the
+# others have module, cable, plate, leaf-cell and screw bins.
 name: ur10_x3
 table_size: [3.4, 3.4, 0.05]
 robots:
@@ -12,27 +13,27 @@ robots:
     home_q: [2.4593, -2.2921, 1.7499, -1.0286, -1.5708, -2.253]
     color: [60, 120, 210]
   - name: ur10_2
-    base_xyz: [0.56, 0.0, 0.0]
-    base_yaw_deg: 180
+    base_xyz: [0.32, 0.554, 0.0]
+    base_yaw_deg: -120
     home_q: [2.4593, -2.2921, 1.7499, -1.0286, -1.5708, -2.253]
     color: [220, 120, 50]
   - name: ur10_3
-    base_xyz: [0.0, -0.56, 0.0]
-    base_yaw_deg: 90
+    base_xyz: [0.32, -0.554, 0.0]
+    base_yaw_deg: 120
     home_q: [2.4593, -2.2921, 1.7499, -1.0286, -1.5708, -2.253]
     color: [90, 180, 90]
 bins:
   - {name: battery_top_bin_1, class: battery_top, robot: ur10_1, center: [-1.05, 0.70], size: [0.70, 0.50, 0.10]}
   - {name: leaf_cell_bin_1, class: leaf_cell, robot: ur10_1, center: [-0.48, 0.62], size: [0.34, 0.34, 0.12]}
   - {name: screw_bin_1, class: screw, robot: ur10_1, center: [-0.95, 0.25], size: [0.24, 0.24, 0.10]}
-  - {name: battery_module_bin_2, class: battery_module, robot: ur10_2, center: [1.22, -0.70], size: [0.30, 0.46, 0.10]}
-  - {name: cable_bin_2, class: cable, robot: ur10_2, center: [0.85, -0.58], size: [0.26, 0.26, 0.10]}
-  - {name: plate_bin_2, class: plate, robot: ur10_2, center: [0.85, -0.92], size: [0.30, 0.30, 0.10]}
-  - {name: leaf_cell_bin_2, class: leaf_cell, robot: ur10_2, center: [0.48, -0.62], size: [0.34, 0.34, 0.12]}
-  - {name: screw_bin_2, class: screw, robot: ur10_2, center: [0.95, -0.25], size: [0.24, 0.24, 0.10]}
-  - {name: battery_module_bin_3, class: battery_module, robot: ur10_3, center: [-0.70, -1.22], size: [0.46, 0.30, 0.10]}
-  - {name: cable_bin_3, class: cable, robot: ur10_3, center: [-0.58, -0.85], size: [0.26, 0.26, 0.10]}
-  - {name: plate_bin_3, class: plate, robot: ur10_3, center: [-0.92, -0.85], size: [0.30, 0.30, 0.10]}
-  - {name: leaf_cell_bin_3, class: leaf_cell, robot: ur10_3, center: [-0.62, -0.48], size: [0.34, 0.34, 0.12]}
-  - {name: screw_bin_3, class: screw, robot: ur10_3, center: [-0.25, -0.95], size: [0.24, 0.24, 0.10]}
+  - {name: battery_module_bin_2, class: battery_module, robot: ur10_2, center: [1.26, 0.84], size: [0.46, 0.30, 0.10]}
+  - {name: cable_bin_2, class: cable, robot: ur10_2, center: [0.92, 0.48], size: [0.26, 0.26, 0.10]}
+  - {name: plate_bin_2, class: plate, robot: ur10_2, center: [1.28, 0.35], size: [0.30, 0.30, 0.10]}
+  - {name: leaf_cell_bin_2, class: leaf_cell, robot: ur10_2, center: [0.82, 0.10], size: [0.34, 0.34, 0.12]}
+  - {name: screw_bin_2, class: screw, robot: ur10_2, center: [0.73, 0.81], size: [0.24, 0.24, 0.10]}
+  - {name: battery_module_bin_3, class: battery_module, robot: ur10_3, center: [0.09, -1.49], size: [0.46, 0.30, 0.10]}
+  - {name: cable_bin_3, class: cable, robot: ur10_3, center: [-0.02, -1.13], size: [0.26, 0.26, 0.10]}
+  - {name: plate_bin_3, class: plate, robot: ur10_3, center: [-0.38, -1.24], size: [0.30, 0.30, 0.10]}
+  - {name: leaf_cell_bin_3, class: leaf_cell, robot: ur10_3, center: [-0.26, -0.75], size: [0.34, 0.34, 0.12]}
+  - {name: screw_bin_3, class: screw, robot: ur10_3, center: [0.31, -1.02], size: [0.24, 0.24, 0.10]}
 camera: {width: 320, height: 240, fov_v_deg: 43, near: 0.05, far: 4.0}
