@@ -355,7 +355,14 @@ def plan_joint_path(
 
             if opts.simplify and opts.simplify_time_s > 0:
                 t1 = time.perf_counter()
-                ss.simplifySolution(float(opts.simplify_time_s))
+                if opts.max_validity_checks is not None:  # the same budget rule as the solve, for the same reason
+                    s_budget = checker.count + int(opts.max_validity_checks)
+                    s_deadline = t1 + opts.simplify_time_s * 10
+                    ss.simplifySolution(
+                        ob.PlannerTerminationCondition(lambda: checker.count >= s_budget or time.perf_counter() >= s_deadline)
+                    )
+                else:
+                    ss.simplifySolution(float(opts.simplify_time_s))
                 total_simplify += time.perf_counter() - t1
                 checker.reraise()
 
