@@ -29,6 +29,9 @@ from .trajectory import Trajectory, time_parameterize
 @dataclass
 class MotionOptions:
     planner: PlannerOptions = field(default_factory=PlannerOptions)
+    # like MoveIt's max_velocity/acceleration_scaling_factor: they scale the joint limits. A Cartesian segment
+    # is timed under those scaled limits and under the tool speed (a process limit, not scaled), as MoveIt
+    # retimes a computeCartesianPath result with the scaled joint limits
     velocity_scaling: float = 1.0
     acceleration_scaling: float = 1.0
     acceleration_rad_s2: float = 2.5
@@ -75,14 +78,14 @@ class PlanningStats:
 
 
 def cartesian_trajectory(qs: np.ndarray, tool_path: np.ndarray, opts: MotionOptions) -> Trajectory:
-    """Trapezoidal profile along a dense IK path, limited by tool speed and the joint limits (scaled)."""
+    """Trapezoidal profile along a dense IK path, limited by the tool speed and by the (scaled) joint limits."""
     seg_len = np.linalg.norm(np.diff(tool_path, axis=0), axis=1)
     seg_rot = np.max(np.abs(np.diff(qs, axis=0)), axis=1)
     # pure rotations (twist) have no tool-path length: count joint motion instead (rad * 0.1 m)
     seg = np.maximum(seg_len, seg_rot * 0.1)
     s = np.concatenate([[0.0], np.cumsum(seg)])
     L = float(s[-1])
-    v = opts.tool_speed_m_s * opts.velocity_scaling
+    v = opts.tool_speed_m_s
     a = opts.tool_accel_m_s2 * opts.acceleration_scaling
     # joint-speed cap: the steepest dq/ds times v must stay under vmax
     dqds = np.max(np.abs(np.diff(qs, axis=0)) / np.maximum(seg, 1e-9)[:, None] / opts.vmax[None, :])
