@@ -39,11 +39,13 @@ CONFIGS = (
 )
 
 
-def _one(cfg: Config, seed: int, speed: float, planner: str | None) -> dict:
+def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: str | None = None) -> dict:
     from .executor import RunOptions, run_episode
 
     t0 = time.perf_counter()
-    r = run_episode(RunOptions(tree=cfg.tree, cell=cfg.cell, seed=seed, velocity_scaling=speed, planner=planner, time_limit_s=3000.0))
+    r = run_episode(
+        RunOptions(tree=cfg.tree, cell=cfg.cell, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0)
+    )
     idle = [v["idle_fraction"] for v in r["robots"].values()]
     return {
         **asdict(cfg),
@@ -52,6 +54,8 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None) -> dict:
         "robots": len(r["robots"]),
         "makespan_s": r["makespan_s"],
         "removed": r["removed"],
+        "in_correct_bin": r["in_correct_bin"],
+        "perception": r["perception"],
         "total": r["total"],
         "collisions": r["collisions"],
         "protective_stops": r["protective_stops"],
@@ -64,7 +68,9 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None) -> dict:
     }
 
 
-def run_bench(seeds: list[int], speeds: list[float], jobs: int, planner: str | None, configs=CONFIGS, console: Console | None = None) -> list[dict]:
+def run_bench(
+    seeds: list[int], speeds: list[float], jobs: int, planner: str | None, configs=CONFIGS, console: Console | None = None, perception: str | None = None
+) -> list[dict]:
     from rich.progress import Progress
 
     console = console or Console(stderr=True)
@@ -72,7 +78,7 @@ def run_bench(seeds: list[int], speeds: list[float], jobs: int, planner: str | N
     results: list[dict] = []
     with Progress(console=console) as progress, ProcessPoolExecutor(jobs, mp_context=get_context("spawn"), max_tasks_per_child=1) as pool:
         bar = progress.add_task("episodes", total=len(tasks))
-        futs = {pool.submit(_one, c, s, v, planner): (c, s, v) for c, s, v in tasks}
+        futs = {pool.submit(_one, c, s, v, planner, perception): (c, s, v) for c, s, v in tasks}
         for fut in as_completed(futs):
             results.append(fut.result())
             progress.advance(bar)
@@ -100,6 +106,7 @@ def summarize(results: list[dict]) -> dict:
                 "collisions": sum(r["collisions"] for r in rs),
                 "min_separation_m": min(r["min_separation_m"] for r in rs),
                 "all_removed": all(r["removed"] == r["total"] for r in rs),
+                "all_in_correct_bin": all(r.get("in_correct_bin", r["total"]) == r["total"] for r in rs),
                 "runs": len(rs),
             }
         alt = rows.get("alternating (paper)", {}).get("makespan_median_s")
@@ -114,7 +121,7 @@ def summarize(results: list[dict]) -> dict:
 def print_summary(summary: dict, console: Console) -> None:
     for speed, rows in summary.items():
         t = Table(title=f"velocity scaling {speed} — medians over seeds")
-        for col in ("configuration", "robots", "makespan s (min-max)", "vs alternating", "speed-up vs 1", "idle+wait", "stops", "collisions", "min sep m", "24/24"):
+        for col in ("configuration", "robots", "makespan s (min-max)", "vs alternating", "speed-up vs 1", "idle+wait", "stops", "collisions", "min sep m", "all removed, right bin"):
             t.add_column(col, justify="left" if col == "configuration" else "right")
         for label, r in rows.items():
             t.add_row(
@@ -127,7 +134,7 @@ def print_summary(summary: dict, console: Console) -> None:
                 str(r["protective_stops"]),
                 str(r["collisions"]),
                 f"{r['min_separation_m']:.3f}",
-                "yes" if r["all_removed"] else "NO",
+                ("yes" if r["all_removed"] else "NO") + ", " + ("yes" if r.get("all_in_correct_bin", True) else "NO"),
             )
         console.print(t)
         two = rows.get("concurrent, 2 robots")
@@ -167,8 +174,9 @@ def _cmd(args) -> int:
     if args.robots:
         keep = {int(x) for x in args.robots.split(",")}
         configs = tuple(c for c in CONFIGS if c.tree == "paper_alternating" or int(c.cell[-1]) in keep)
-    results = run_bench(seeds, speeds, args.jobs, args.planner, configs)
+    results = run_bench(seeds, speeds, args.jobs, args.planner, configs, perception=args.perception)
     summary = summarize(results)
+    console.print(f"perception: {', '.join(sorted({r['perception'] for r in results}))}; seeds {seeds}")
     print_summary(summary, console)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -184,6 +192,7 @@ def register(sub) -> None:
     b.add_argument("--speeds", default="1.0,0.1", help="velocity scalings, comma-separated")
     b.add_argument("--jobs", type=int, default=2, help="episodes in parallel")
     b.add_argument("--planner", default=None)
+    b.add_argument("--perception", choices=("oracle", "learned"), default=None, help="for every run (default: each cell's own)")
     b.add_argument("--robots", default="", help="robot counts to run, e.g. 1,2 (default: 1,2,3,4)")
     b.add_argument("--out", default="runs/bench.json")
     b.set_defaults(func=_cmd)
