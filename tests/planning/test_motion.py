@@ -62,3 +62,34 @@ def test_conflicting_motion_is_delayed_not_collided(setup):
     d = min(scene.min_robot_distance({"ur10_1": a, "ur10_2": b}, 1.0) for a, b in zip(q1, q2))
     assert d >= motion.opts.safety_distance_m
     assert seg1.end > seg1.start
+
+
+def test_a_claimed_pick_corridor_keeps_the_other_robot_out_until_released(setup):
+    world, scene, motion = setup
+    # ur10_1 will descend to (0, 0.05) and lift from there; ur10_2 wants to hover just beside that column
+    down = _goal(motion, "ur10_1", [0.0, 0.05, 0.05])
+    up = _goal(motion, "ur10_1", [0.0, 0.05, 0.20])
+    column = (0.0, 0.05, 0.10, 0.10, 0.0, 0.02, 0.15)
+    beside = _goal(motion, "ur10_2", [0.02, 0.02, 0.12])
+    others = motion.others_rest("ur10_2")
+    assert scene.state_valid("ur10_2", beside, others, robot_margin=motion.opts.robot_margin)
+    assert scene.claim_blocked("ur10_1", [down, up], column, {"ur10_2": beside}, motion.opts.robot_margin)
+    scene.claim("ur10_1", [down, up], column)
+    assert not scene.state_valid("ur10_2", beside, others, robot_margin=motion.opts.robot_margin)
+    scene.release("ur10_1")
+    assert scene.state_valid("ur10_2", beside, others, robot_margin=motion.opts.robot_margin)
+
+
+def test_a_goal_blocked_only_by_another_robot_raises_blocked_not_unreachable(setup):
+    from bt_disasm.planning.errors import BlockedError, MotionError
+
+    world, scene, motion = setup
+    g1 = _goal(motion, "ur10_1", [0.0, 0.0, 0.12])
+    motion.commit("ur10_1", motion.plan_to("ur10_1", g1, "reach"), "reach")  # it will rest there
+    poses = motion.tool_poses_down("ur10_2", np.array([0.0, 0.0, 0.12]), 0.0)
+    with pytest.raises(BlockedError):
+        motion.ik_goal("ur10_2", poses, motion.start_q("ur10_2"))
+    # a pose below the table is out of reach whatever the others do: a plain MotionError
+    with pytest.raises(MotionError) as info:
+        motion.ik_goal("ur10_2", motion.tool_poses_down("ur10_2", np.array([0.0, 0.0, -0.2]), 0.0), motion.start_q("ur10_2"))
+    assert not isinstance(info.value, BlockedError)
