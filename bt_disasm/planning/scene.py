@@ -165,6 +165,10 @@ class PlanningScene:
         if h is not None:
             p.removeBody(h[0], physicsClientId=self.client)
 
+    def _bodies(self, robot: str) -> list[int]:
+        """The robot's arm and what it holds."""
+        return [self.arms[robot].body] + ([self.held[robot][0]] if robot in self.held else [])
+
     # ------------------------------------------------------------ pick corridors
     def _ghost(self, robot: str, k: int) -> int:
         pool = self._ghost_arms.setdefault(robot, [])
@@ -217,7 +221,7 @@ class PlanningScene:
         try:
             for n, oq in others.items():
                 self.set_q(n, oq)
-                theirs = [self.arms[n].body] + ([self.held[n][0]] if n in self.held else []) + self.claims.get(n, [])
+                theirs = self._bodies(n) + self.claims.get(n, [])
                 for g in self.claims[robot]:
                     for b in theirs:
                         if p.getClosestPoints(g, b, margin, physicsClientId=self.client):
@@ -278,7 +282,7 @@ class PlanningScene:
         if others and robot_margin > 0:
             # the same margin as the time-sampled check (min_robot_distance): arms and what they hold
             for n in others:
-                theirs = [self.arms[n].body] + ([self.held[n][0]] if n in self.held else [])
+                theirs = self._bodies(n)
                 if any(p.getClosestPoints(b, ob, robot_margin, physicsClientId=c) for b in bodies for ob in theirs):
                     return False
         if others:
@@ -301,9 +305,9 @@ class PlanningScene:
         names = list(qs)
         best = margin
         for i, a in enumerate(names):
-            ba = [self.arms[a].body] + ([self.held[a][0]] if a in self.held else [])
+            ba = self._bodies(a)
             for bname in names[i + 1 :]:
-                bb = [self.arms[bname].body] + ([self.held[bname][0]] if bname in self.held else [])
+                bb = self._bodies(bname)
                 for x in ba:
                     for y in bb:
                         for pt in p.getClosestPoints(x, y, best, physicsClientId=c):
