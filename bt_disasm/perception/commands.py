@@ -17,6 +17,26 @@ from rich.console import Console
 DEFAULT_TRAIN_SEED, DEFAULT_TRAIN_COUNT = 1, 2400
 DEFAULT_EVAL_SEED, DEFAULT_EVAL_COUNT = 1001, 300
 DATA_ROOT = Path("runs/perception")
+DEFAULT_OUT = "assets/models/segnet_rgbd.pt"
+DEFAULT_CELL = "ur10_x2"  # the cell the standard train/eval sets are rendered in
+
+
+def default_folder(seed: int, count: int, cell: str = DEFAULT_CELL) -> Path:
+    """Where a dataset of ``seed``/``count`` rendered in ``cell`` lives by default (the standard x2 sets keep
+    their old names)."""
+    return DATA_ROOT / (f"data_seed{seed}_n{count}" if cell == DEFAULT_CELL else f"data_{cell}_seed{seed}_n{count}")
+
+
+def _folders(arg: str | None) -> list[Path]:
+    """``--data A,B,C``: the dataset folders (empty for the default)."""
+    return [Path(x.strip()) for x in (arg or "").split(",") if x.strip()]
+
+
+def _dataset_cmdline(d: dict) -> str:
+    """The command that renders the dataset a record part ({folder, seed, count, cell}) names."""
+    cell = f" --cell {d['cell']}" if d.get("cell", DEFAULT_CELL) != DEFAULT_CELL else ""
+    late = f" --late-stage {d['p_late']}" if d.get("p_late") else ""
+    return f"bt-disasm perception dataset {d['folder']}{cell}{late} --seed {d['seed']} --count {d['count']}"
 
 
 def _progress(console: Console, quiet: bool = False):
@@ -28,30 +48,60 @@ def _progress(console: Console, quiet: bool = False):
     )
 
 
-def _ensure_dataset(folder: Path | None, seed: int, count: int, console: Console, quiet: bool) -> Path:
-    from .learned.dataset import write_dataset
+def _ensure_dataset(folder: Path | None, seed: int, count: int, console: Console, quiet: bool, cell: str = DEFAULT_CELL) -> Path:
+    from .learned.dataset import GeneratorOptions, write_dataset
 
-    folder = folder or DATA_ROOT / f"data_seed{seed}_n{count}"
+    folder = folder or default_folder(seed, count, cell)
     meta = folder / "meta.json"
     if meta.is_file():
         m = json.loads(meta.read_text())
-        if m.get("seed") == seed and m.get("count") == count:
+        if m.get("seed") == seed and m.get("count") == count and m.get("options", {}).get("cell", DEFAULT_CELL) == cell:
             return folder
     with _progress(console, quiet) as prog:
-        task = prog.add_task(f"rendering seed {seed}", total=count, info=str(folder))
-        write_dataset(folder, seed, count, progress=lambda n: prog.advance(task, n))
+        task = prog.add_task(f"rendering seed {seed} ({cell})", total=count, info=str(folder))
+        write_dataset(folder, seed, count, GeneratorOptions(cell=cell), progress=lambda n: prog.advance(task, n))
     return folder
+
+
+def _training_data(args: argparse.Namespace, err: Console):
+    """The training set. ``--data`` unset: the default folder for --train-seed/--train-count, rendered when
+    missing or holding another seed/count (as before). One folder: used as it is when it holds a dataset,
+    else rendered there with --train-seed/--train-count. Several comma-separated folders: each must hold a
+    dataset already (``bt-disasm perception dataset``); they are concatenated in memory. Each part's own
+    seed/count/cell is recorded. Returns (dataset or None, parts: [{folder, seed, count, cell}])."""
+    from .learned.dataset import concat_datasets, dataset_summary
+
+    folders = _folders(args.data)
+    if not folders:
+        folders = [_ensure_dataset(None, args.train_seed, args.train_count, err, args.quiet)]
+    elif len(folders) == 1 and not (folders[0] / "meta.json").is_file():
+        folders = [_ensure_dataset(folders[0], args.train_seed, args.train_count, err, args.quiet)]
+    loaded = []
+    for folder in folders:
+        ds = _load(folder, err)
+        if ds is None:
+            return None, []
+        loaded.append(ds)
+    parts = [dict(dataset_summary(d), folder=str(f)) for d, f in zip(loaded, folders)]
+    return concat_datasets(loaded), parts
 
 
 def _dataset_cmd(args: argparse.Namespace) -> int:
     from .learned.dataset import GeneratorOptions, write_dataset
 
+    from bt_disasm.config import load_cell
+
     err = Console(stderr=True)
-    opts = GeneratorOptions(shard_size=args.shard_size)
+    try:
+        load_cell(args.cell)
+    except Exception as e:  # noqa: BLE001 - say which cell, not a traceback
+        err.print(f"[red]no cell {args.cell!r}: {e}[/red]")
+        return 2
+    opts = GeneratorOptions(cell=args.cell, shard_size=args.shard_size, p_late=args.late_stage)
     with _progress(err, args.quiet) as prog:
-        task = prog.add_task(f"rendering seed {args.seed}", total=args.count, info=str(args.out))
+        task = prog.add_task(f"rendering seed {args.seed} ({args.cell})", total=args.count, info=str(args.out))
         write_dataset(Path(args.out), args.seed, args.count, opts, progress=lambda n: prog.advance(task, n))
-    Console().print(f"dataset: {args.out} ({args.count} images, seed {args.seed})")
+    Console().print(f"dataset: {args.out} ({args.count} images, seed {args.seed}, cell {args.cell})")
     return 0
 
 
@@ -73,11 +123,14 @@ def _train_cmd(args: argparse.Namespace) -> int:
     from .learned.train import TrainOptions, save_weights, train
 
     console, err = Console(), Console(stderr=True)
-    train_dir = _ensure_dataset(Path(args.data) if args.data else None, args.train_seed, args.train_count, err, args.quiet)
-    eval_dir = _ensure_dataset(Path(args.eval_data) if args.eval_data else None, args.eval_seed, args.eval_count, err, args.quiet)
-    ds = _load(train_dir, err)
+    ds, parts = _training_data(args, err)
     if ds is None:
         return 2
+    eval_folders = _folders(args.eval_data)
+    if not eval_folders:
+        eval_folders = [_ensure_dataset(None, args.eval_seed, args.eval_count, err, args.quiet)]
+    elif len(eval_folders) == 1 and not (eval_folders[0] / "meta.json").is_file():
+        eval_folders = [_ensure_dataset(eval_folders[0], args.eval_seed, args.eval_count, err, args.quiet)]
     topts = TrainOptions(seed=args.seed, width=args.width, steps=args.steps, batch=args.batch, lr=args.lr, threads=args.threads, init=args.init)
     out = Path(args.out)
     log_path = Path(args.log) if args.log else out.with_name(out.stem + "_train_log.jsonl")
@@ -93,52 +146,102 @@ def _train_cmd(args: argparse.Namespace) -> int:
 
         net, summary = train(ds, topts, on_step, log_path)
     history = summary.pop("history")
+    if len(parts) == 1:
+        d = parts[0]
+        generator = dict(GeneratorOptions().__dict__, **ds.meta.get("options", {}))
+        train_data = {"seed": d["seed"], "count": d["count"], "generator": generator}
+        data_args = f"--train-seed {d['seed']} --train-count {d['count']}"
+        render = []
+        if args.data:
+            train_data["folder"] = d["folder"]
+            data_args = f"--data {d['folder']} " + data_args
+            if d["cell"] != DEFAULT_CELL:  # train renders missing folders in the default cell only
+                render = [_dataset_cmdline(d)]
+    else:  # several folders, concatenated: each part's own seed/count/cell
+        generator = {k: v for k, v in ds.meta.get("options", {}).items() if k != "cell"}
+        train_data = {"seed": [d["seed"] for d in parts], "count": len(ds), "parts": parts, "generator": generator}
+        data_args = "--data " + ",".join(d["folder"] for d in parts)
+        render = [_dataset_cmdline(d) for d in parts]
+    eval_args = f"--eval-data {','.join(str(f) for f in eval_folders)}" if args.eval_data else f"--eval-seed {args.eval_seed} --eval-count {args.eval_count}"
+    extra = "".join(
+        f" --{k} {getattr(args, k)}" for k, d in (("batch", 8), ("width", 16)) if getattr(args, k) != d
+    ) + (f" --out {args.out}" if Path(args.out) != Path(DEFAULT_OUT) else "")
+    train_line = (
+        f"bt-disasm perception train {data_args} {eval_args} --seed {args.seed} --steps {args.steps} --lr {args.lr}"
+        f" --threads {args.threads}{extra}" + (f" --init {args.init}" if args.init else "")
+    )
     record = {
         "what": "RGB-D U-Net (bt_disasm.perception.learned.model.SegNet): class logits + same-class boundary",
         "model": {"width": net.width, "parameters": int(sum(p.numel() for p in net.parameters())), "input": "rgb, depth, height above table"},
         "classes": summary["classes"],
-        "train_data": {"seed": args.train_seed, "count": args.train_count, "generator": GeneratorOptions().__dict__},
-        "eval_data": {"seed": args.eval_seed, "count": args.eval_count},
+        "train_data": train_data,
+        "eval_data": {"seed": args.eval_seed, "count": args.eval_count} if not args.eval_data else
+        {"seed": None, "count": None, "folders": [str(f) for f in eval_folders]},
         "training": {k: v for k, v in summary.items() if k not in ("classes",)},
         "loss_curve": [{"step": h["step"], "loss": round(h["loss"], 5)} for h in history[:: max(1, len(history) // 40)]],
         "software": {"torch": torch.__version__, "python": platform.python_version()},
-        "reproduce": f"bt-disasm perception train --train-seed {args.train_seed} --train-count {args.train_count} "
-        f"--eval-seed {args.eval_seed} --eval-count {args.eval_count} --seed {args.seed} --steps {args.steps} --lr {args.lr} --threads {args.threads}"
-        + (f" --init {args.init}" if args.init else ""),
+        # the datasets are rendered deterministically from (seed, index): render them, then train
+        "reproduce": " && ".join(render + [train_line]),
     }
     if args.init:  # fine-tuned: keep how the starting weights were made
         from .learned.infer import load_record
 
-        record["initialised_from"] = load_record(Path(args.init))
+        start = load_record(Path(args.init))
+        record["initialised_from"] = start
+        if start.get("reproduce"):  # from nothing: how the starting weights were made, then this step
+            record["reproduce_from_scratch"] = start.get("reproduce_from_scratch", start["reproduce"]) + " && " + record["reproduce"]
     save_weights(net, out, record)
-    _write_postprocess(out, ds, args.train_seed, args.train_count, console)
-    eds = _load(eval_dir, err)
-    if eds is not None:
-        perc = LearnedPerception(weights=out, threads=1)
+    _write_postprocess(out, ds, parts, console, multi=len(parts) > 1)
+    for k, eval_dir in enumerate(eval_folders):
+        eds = _load(eval_dir, err)
+        if eds is None:
+            continue
+        if k == 0:
+            perc = LearnedPerception(weights=out, threads=1)
         with _progress(err, args.quiet) as prog:
-            task = prog.add_task("evaluating", total=len(eds), info="")
+            task = prog.add_task(f"evaluating {eval_dir}", total=len(eds), info="")
             report = evaluate(perc, eds, lambda n: prog.advance(task, n))
-        record["final_metrics"] = {k: v for k, v in report.items() if not k.startswith("_")}
-        record["final_metrics"]["meets_targets"] = not meets_targets(report)
+        metrics = {k2: v for k2, v in report.items() if not k2.startswith("_")}
+        metrics["meets_targets"] = not meets_targets(report)
+        if k == 0:
+            record["final_metrics"] = metrics
+            if args.plots:
+                write_report(report, DATA_ROOT / "train_eval" / "report.json", eds)
+        else:  # further held-out sets (other cells' viewpoints)
+            metrics["folder"] = str(eval_dir)
+            metrics["cell"] = eds.meta.get("options", {}).get("cell", DEFAULT_CELL)
+            record.setdefault("final_metrics_more", []).append(metrics)
         save_weights(net, out, record)
-        if args.plots:
-            write_report(report, DATA_ROOT / "train_eval" / "report.json", eds)
-        _print_report(console, record["final_metrics"])
+        _print_report(console, metrics)
     console.print(f"weights: {out} ({out.stat().st_size / 1e6:.2f} MB), record: {out.with_suffix('.json')}, log: {log_path}")
     return 0
 
 
-def _write_postprocess(weights: Path, ds, seed: int, count: int, console: Console) -> None:
-    from .learned.evaluate import size_prior
+def _write_postprocess(weights: Path, ds, parts: list[dict], console: Console, multi: bool = False) -> None:
+    """``parts``: the training data as [{folder, seed, count, cell}]; ``multi``: named by ``--data A,B,C``."""
+    from .learned.evaluate import postprocess_priors
     from .learned.infer import postprocess_path
 
+    if multi:
+        data = {"seed": [d["seed"] for d in parts], "count": len(ds), "parts": parts}
+        data_args = "--data " + ",".join(d["folder"] for d in parts)
+    else:
+        d = parts[0]
+        data = {"seed": d["seed"], "count": d["count"]}
+        data_args = f"--train-seed {d['seed']} --train-count {d['count']}"
+        if Path(d["folder"]) != default_folder(d["seed"], d["count"]):
+            data["folder"] = d["folder"]
+            data_args = f"--data {d['folder']} " + data_args
+    priors = postprocess_priors(ds)
     rec = {
         "weights": weights.name,
-        "min_top_width_m": size_prior(ds),
-        "how": "per class, 0.5 x the 1st percentile of the narrower top-face side over the training set's targets "
-        "(bt_disasm.perception.learned.evaluate.size_prior); LearnedPerception drops narrower detections",
-        "data": {"seed": seed, "count": count},
-        "reproduce": f"bt-disasm perception calibrate --weights {weights} --train-seed {seed} --train-count {count}",
+        "min_top_width_m": priors["min_top_width_m"],
+        "min_top_z_m": priors["min_top_z_m"],
+        "how": "min_top_width_m: per class, 0.5 x the 1st percentile of the narrower top-face side over the training set's targets "
+        "(bt_disasm.perception.learned.evaluate.size_prior); min_top_z_m: per class, the 1st percentile of the targets' top-face "
+        "height less 5 mm (evaluate.height_prior). LearnedPerception drops narrower or lower detections",
+        "data": data,
+        "reproduce": f"bt-disasm perception calibrate --weights {weights} {data_args}",
     }
     path = postprocess_path(weights)
     path.write_text(json.dumps(rec, indent=2))
@@ -147,11 +250,10 @@ def _write_postprocess(weights: Path, ds, seed: int, count: int, console: Consol
 
 def _calibrate_cmd(args: argparse.Namespace) -> int:
     console, err = Console(), Console(stderr=True)
-    folder = _ensure_dataset(Path(args.data) if args.data else None, args.train_seed, args.train_count, err, args.quiet)
-    ds = _load(folder, err)
+    ds, parts = _training_data(args, err)
     if ds is None:
         return 2
-    _write_postprocess(Path(args.weights), ds, args.train_seed, args.train_count, console)
+    _write_postprocess(Path(args.weights), ds, parts, console, multi=len(parts) > 1)
     return 0
 
 
@@ -180,7 +282,7 @@ def _eval_cmd(args: argparse.Namespace) -> int:
 
     console, err = Console(), Console(stderr=True)
     folder = Path(args.data) if args.data else None
-    folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet)
+    folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell) if folder is None or not (folder / "meta.json").is_file() else folder
     ds = _load(folder, err)
     if ds is None:
         return 2
@@ -214,12 +316,25 @@ def register(sub) -> None:
     d.add_argument("--seed", type=int, default=DEFAULT_TRAIN_SEED)
     d.add_argument("--count", type=int, default=DEFAULT_TRAIN_COUNT)
     d.add_argument("--shard-size", type=int, default=200)
+    d.add_argument("--cell", default=DEFAULT_CELL, help=f"cell whose robots' cameras the scenes are seen from (default {DEFAULT_CELL})")
+    d.add_argument(
+        "--late-stage", type=float, default=0.0, metavar="P",
+        help="share of late-stage scenes (stacks nearly or fully emptied, module mostly gone: the tray floor in view)",
+    )
     d.add_argument("--quiet", action="store_true")
     d.set_defaults(func=_dataset_cmd)
 
     t = ps.add_parser("train", help="train the model (renders missing datasets first), write weights + record")
-    t.add_argument("--data", default=None, help=f"training dataset folder (default: {DATA_ROOT}/data_seed<S>_n<N>)")
-    t.add_argument("--eval-data", default=None, help="held-out dataset folder for the final metrics")
+    t.add_argument(
+        "--data", default=None,
+        help=f"training dataset folder (default: {DATA_ROOT}/data_seed<S>_n<N>, rendered if missing), or several "
+        "comma-separated existing folders (A,B,C: concatenated; e.g. renders from several cells)",
+    )
+    t.add_argument(
+        "--eval-data", default=None,
+        help="held-out dataset folder for the final metrics; several comma-separated: the first gives final_metrics, "
+        "the others final_metrics_more",
+    )
     t.add_argument("--train-seed", type=int, default=DEFAULT_TRAIN_SEED)
     t.add_argument("--train-count", type=int, default=DEFAULT_TRAIN_COUNT)
     t.add_argument("--eval-seed", type=int, default=DEFAULT_EVAL_SEED)
@@ -231,7 +346,7 @@ def register(sub) -> None:
     t.add_argument("--width", type=int, default=16)
     t.add_argument("--init", default=None, help="start from these weights (fine-tuning) instead of a fresh model")
     t.add_argument("--threads", type=int, default=1, help="torch threads (1 is fastest on the shared 2-core machine)")
-    t.add_argument("--out", default="assets/models/segnet_rgbd.pt")
+    t.add_argument("--out", default=DEFAULT_OUT)
     t.add_argument("--log", default=None, help="loss log (JSON lines; default next to the weights)")
     t.add_argument("--plots", action="store_true", help=f"also write the eval report and plots to {DATA_ROOT}/train_eval/")
     t.add_argument("--quiet", action="store_true")
@@ -239,7 +354,10 @@ def register(sub) -> None:
 
     c = ps.add_parser("calibrate", help="measure the post-processing constants (class size prior) on the training set")
     c.add_argument("--weights", default="assets/models/segnet_rgbd.pt", help="the weights they are for (written next to them)")
-    c.add_argument("--data", default=None, help="training dataset folder (default: runs/perception/data_seed<S>_n<N>)")
+    c.add_argument(
+        "--data", default=None,
+        help="training dataset folder (default: runs/perception/data_seed<S>_n<N>), or several comma-separated existing folders",
+    )
     c.add_argument("--train-seed", type=int, default=DEFAULT_TRAIN_SEED)
     c.add_argument("--train-count", type=int, default=DEFAULT_TRAIN_COUNT)
     c.add_argument("--quiet", action="store_true")
@@ -247,7 +365,8 @@ def register(sub) -> None:
 
     e = ps.add_parser("eval", help="evaluate on held-out seeds: per-class P/R/IoU, grasp error, timing")
     e.add_argument("--weights", default=None, help="weights file (default: the shipped assets/models/segnet_rgbd.pt)")
-    e.add_argument("--data", default=None, help="dataset folder (default: render --seed/--count into runs/perception)")
+    e.add_argument("--data", default=None, help="dataset folder (default: render --seed/--count/--cell into runs/perception)")
+    e.add_argument("--cell", default=DEFAULT_CELL, help="cell to render the default held-out set in (with --seed/--count)")
     e.add_argument("--seed", type=int, default=DEFAULT_EVAL_SEED)
     e.add_argument("--count", type=int, default=DEFAULT_EVAL_COUNT)
     e.add_argument("--limit", type=int, default=None, help="only the first N images")

@@ -83,7 +83,7 @@ def test_size_prior_drops_narrow_faces():
     from bt_disasm.perception.learned.infer import Instance
     from bt_disasm.sim.camera import CameraImage
 
-    perc = LearnedPerception(threads=1, min_top_width={"battery_top": 0.15})
+    perc = LearnedPerception(threads=1, min_top_width={"battery_top": 0.15}, min_top_z={})
     K = np.array([[200.0, 0, 160], [0, 200.0, 120], [0, 0, 1]])
     T = np.eye(4)
     T[:3, :3] = np.diag([1.0, -1.0, -1.0])
@@ -98,3 +98,24 @@ def test_size_prior_drops_narrow_faces():
     assert perc.detection(Instance(0, strip, 0.9), img, None) is None
     assert perc.detection(Instance(0, wide, 0.9), img, None) is not None
     assert perc.detection(Instance(1, strip, 0.9), img, None) is not None  # screws may be that narrow
+
+
+def test_height_prior_drops_faces_below_any_object_of_the_class():
+    """A patch of the bare tray floor taken for a leaf cell lies lower than any leaf cell's top."""
+    from bt_disasm.perception.learned import LearnedPerception
+    from bt_disasm.perception.learned.infer import Instance
+    from bt_disasm.sim.camera import CameraImage
+
+    perc = LearnedPerception(threads=1, min_top_width={}, min_top_z={"leaf_cell": 0.015})
+    K = np.array([[200.0, 0, 160], [0, 200.0, 120], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    T[2, 3] = 1.0
+    seg = np.full((240, 320), -1, np.int32)
+    patch = np.zeros((240, 320), bool)
+    patch[100:130, 100:140] = True
+    for top, kept in ((0.010, False), (0.0198, True)):  # the tray floor; the bottom cell of a stack
+        depth = np.full((240, 320), 1.0 - top, np.float32)
+        img = CameraImage(np.zeros((240, 320, 3), np.uint8), depth, seg, seg, K, T, "r", 0.0)
+        assert (perc.detection(Instance(5, patch, 0.9), img, None) is not None) == kept, top
+        assert perc.detection(Instance(3, patch, 0.9), img, None) is not None  # no limit given for plates

@@ -8,7 +8,7 @@ import pytest
 from bt_disasm.config import load_cell, load_pack
 from bt_disasm.perception.learned import LearnedPerception
 from bt_disasm.perception.learned.dataset import SceneGenerator, load_dataset, save_shard
-from bt_disasm.perception.learned.evaluate import evaluate
+from bt_disasm.perception.learned.evaluate import _covered, evaluate
 from bt_disasm.perception.oracle import OraclePerception
 from bt_disasm.sim.camera import RGBDCamera
 from bt_disasm.sim.world import World
@@ -24,7 +24,8 @@ def perception():
 def test_weights_record(perception):
     rec = perception.record
     assert rec["classes"] == list(perception.classes)
-    assert rec["train_data"]["seed"] != HELD_OUT_SEED and rec["eval_data"]["seed"] != HELD_OUT_SEED
+    seeds = rec["train_data"]["seed"]  # one seed, or one per dataset folder when several were mixed
+    assert HELD_OUT_SEED not in (seeds if isinstance(seeds, list) else [seeds]) and rec["eval_data"]["seed"] != HELD_OUT_SEED
     assert "final_metrics" in rec
 
 
@@ -51,22 +52,38 @@ def test_thresholds_on_small_held_out_set(perception, tmp_path):
     assert rep["grasp_error_mm"]["p95"] <= 10.0
 
 
-def test_agrees_with_oracle_on_the_real_camera(perception):
-    w = World(load_cell("ur10_x2"), load_pack("nissan_env200"))
+@pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"])  # every robot's home view in every shipped cell
+def test_agrees_with_oracle_on_the_real_camera(perception, cell):
+    w = World(load_cell(cell), load_pack("nissan_env200"))
     try:
         robots = {r.body for r in w.robots.values()}
         perception.robot_bodies = robots
         orc = OraclePerception({o.body: o.spec.object_class for o in w.objects.values()}, robots)
-        for stage in range(2):
-            if stage == 1:
+        specs = {o.name: o for o in w.pack.objects}
+        for stage in range(4):
+            if stage == 1:  # cover off
                 p.resetBasePositionAndOrientation(w.objects["Battery_Top"].body, [0, 2.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
+            if stage >= 2:  # the end of an episode: only the bottom cell of each stack left, then an empty tray
+                for i, (name, o) in enumerate(w.objects.items()):
+                    bottom = o.spec.object_class == "leaf_cell" and name[-1] in "48"
+                    if name != "Battery_Top" and (stage == 3 or not bottom):
+                        p.resetBasePositionAndOrientation(o.body, [0.1 * i, 3.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
+            # what the robots can pick: not a lower cell of a stack, whose side face the oracle may still pass as a
+            # sliver from an oblique view (the x3/x4 cameras); the evaluation leaves those out the same way
+            present = [(0, 0, _top(w, o), n) for n, o in w.objects.items()]
+            covered = {o.body for n, o in w.objects.items() if _covered(n, _top(w, o), present, specs)}
             for robot in w.robots:
                 image = RGBDCamera(w, robot, w.cell.camera).capture()
-                truth = orc.detect(image)
+                truth = [d for d in orc.detect(image) if d.instance_hint not in covered]
                 got = perception.detect(image)
-                assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), robot
+                assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), (robot, stage)
                 for d in truth:
                     near = min(np.linalg.norm(g.grasp_point - d.grasp_point) for g in got if g.object_class == d.object_class)
                     assert near < 0.005, (robot, d.object_class, near)
     finally:
         w.close()
+
+
+def _top(w, obj) -> np.ndarray:
+    pos, q = p.getBasePositionAndOrientation(obj.body, physicsClientId=w.client)
+    return np.array(pos) + np.array(p.getMatrixFromQuaternion(q)).reshape(3, 3)[:, 2] * obj.spec.half_height

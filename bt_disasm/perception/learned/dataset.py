@@ -61,6 +61,9 @@ class GeneratorOptions:
     cell: str = "ur10_x2"
     pack: str = "nissan_env200"
     p_cover_on: float = 0.08
+    # a late stage (screws, cables and mostly the module gone, stacks nearly or fully emptied: the tray floor in
+    # view, as at the end of an episode); drawn only when > 0, so sets rendered without it stay as they were
+    p_late: float = 0.0
     p_home_exact: float = 0.4  # the camera exactly at home (the loop's Perceive pose)
     joint_sigma_rad: float = 0.06  # perturbation of the camera arm's joints otherwise
     p_other_over_pack: float = 0.45  # the other arm somewhere over the pack (else at/near home)
@@ -141,6 +144,8 @@ class SceneGenerator:
         names = list(self.specs)
         if rng.random() < self.opts.p_cover_on:
             return set()
+        if self.opts.p_late > 0 and rng.random() < self.opts.p_late:
+            return self._late_stage(rng)
         removed = set(self.cover)
         # leaf-cell stacks: remove the top k cells of each stack
         for st in self.stacks:
@@ -160,6 +165,20 @@ class SceneGenerator:
             cs = self.covered_by.get(n)
             if cs and all(c in removed for c in cs) and rng.random() < 0.4:
                 removed.add(n)
+        return removed
+
+    def _late_stage(self, rng: np.random.Generator) -> set[str]:
+        """Cover, screws and cables gone; the module gone with p 0.7 (it is free once the cables are); each stack
+        emptied, or down to its last one or two cells."""
+        removed = set(self.cover)
+        removed |= {n for n, s in self.specs.items() if s.object_class in ("screw", "cable")}
+        for n, s in self.specs.items():
+            cs = self.covered_by.get(n)
+            if cs and all(c in removed for c in cs) and s.object_class != "leaf_cell" and rng.random() < 0.7:
+                removed.add(n)
+        for st in self.stacks:
+            left = int(rng.choice(3, p=[0.55, 0.3, 0.15]))  # cells still on the stack
+            removed |= set(st[: max(0, len(st) - left)])
         return removed
 
     def _place(self, rng: np.random.Generator, removed: set[str]) -> None:
@@ -258,12 +277,14 @@ class SceneGenerator:
                 if rng.random() < o.p_other_over_pack:
                     q = self._over_pack(rng, r, q)
             w._set_q(r, q)
-        # the other arm may carry something it took off the pack
+        # another arm may carry something it took off the pack (with 3+ robots: any of the others; the
+        # extra draw is made only then, so two-robot scenes stay what they were for a given seed)
         other = [n for n in w.robots if n != camera_robot]
         if removed and other and rng.random() < o.p_carry:
             obj = sorted(removed)[int(rng.integers(len(removed)))]
             spec = self.specs[obj]
-            tp, tq = w.link_pose(other[0], "tool_link")
+            carrier = other[int(rng.integers(len(other)))] if len(other) > 1 else other[0]
+            tp, tq = w.link_pose(carrier, "tool_link")
             R = matrix_from_quat(tq)
             centre = tp + R[:, 2] * (spec.half_height + 0.001)
             p.resetBasePositionAndOrientation(w.objects[obj].body, centre.tolist(), tq.tolist(), physicsClientId=self.client)
@@ -449,6 +470,61 @@ class Dataset:
         return lut[self.inst[i]]
 
 
+def concat_datasets(parts: list[Dataset]) -> Dataset:
+    """Several loaded datasets as one (images in order; object rows re-indexed). All must share the camera
+    intrinsics. ``meta`` keeps the first part's keys (format, classes, image size, pack options) with
+    ``count`` the total, ``seed`` None when the parts differ, and ``parts`` each part's seed, count and cell."""
+    if not parts:
+        raise ValueError("no datasets to concatenate")
+    if len(parts) == 1:
+        return parts[0]
+    K = parts[0].K
+    for d in parts[1:]:
+        if not np.allclose(d.K, K):
+            raise ValueError("datasets with different camera intrinsics cannot be mixed")
+    offsets = np.cumsum([0] + [len(d) for d in parts[:-1]])
+    cat = lambda k: np.concatenate([getattr(d, k) for d in parts])  # noqa: E731
+    seeds = {d.meta.get("seed") for d in parts}
+    meta = dict(parts[0].meta)
+    meta.update(
+        count=int(sum(len(d) for d in parts)),
+        seed=seeds.pop() if len(seeds) == 1 else None,
+        parts=[dataset_summary(d) for d in parts],
+    )
+    meta.pop("shards", None)
+    return Dataset(
+        rgb=cat("rgb"),
+        depth_m=cat("depth_m"),
+        inst=cat("inst"),
+        T_world_cam=cat("T_world_cam"),
+        camera=cat("camera"),
+        obj_image=np.concatenate([d.obj_image + off for d, off in zip(parts, offsets)]),
+        obj_id=cat("obj_id"),
+        obj_class=cat("obj_class"),
+        obj_top=cat("obj_top"),
+        obj_name=cat("obj_name"),
+        K=K,
+        meta=meta,
+    )
+
+
+def dataset_summary(ds: Dataset) -> dict:
+    """Seed, count, cell and folder of a loaded dataset (what a weights record names its data by)."""
+    m = ds.meta
+    opts = m.get("options", {})
+    out = {"seed": m.get("seed"), "count": len(ds), "cell": opts.get("cell", GeneratorOptions.cell)}
+    if opts.get("p_late", 0.0):
+        out["p_late"] = opts["p_late"]
+    if m.get("folder"):
+        out["folder"] = m["folder"]
+    return out
+
+
+def load_datasets(folders: list[Path], limit: int | None = None) -> Dataset:
+    """Several dataset folders, concatenated in memory (``limit``: at most this many images from each)."""
+    return concat_datasets([load_dataset(f, limit) for f in folders])
+
+
 def load_dataset(folder: Path, limit: int | None = None) -> Dataset:
     folder = Path(folder)
     meta = json.loads((folder / "meta.json").read_text())
@@ -467,6 +543,7 @@ def load_dataset(folder: Path, limit: int | None = None) -> Dataset:
             parts[k].append(z[k][keep])
         n += take
     cat = {k: np.concatenate(v) for k, v in parts.items()}
+    meta = dict(meta, folder=str(folder))
     return Dataset(
         rgb=cat["rgb"],
         depth_m=cat["depth"].astype(np.float32) * float(meta["depth_scale_m"]),

@@ -115,6 +115,30 @@ def size_prior(ds: Dataset, percentile: float = 1.0, factor: float = 0.5) -> dic
     return {c: round(factor * float(np.percentile(v, percentile)), 4) for c, v in widths.items() if v}
 
 
+def height_prior(ds: Dataset, percentile: float = 1.0, margin_m: float = 0.005) -> dict[str, float]:
+    """Per class, the lowest plausible top face (world z, metres): the ``percentile`` of the targets' top
+    heights over the dataset, less ``margin_m``. Computed on the training set; ``LearnedPerception`` drops
+    detections whose top lies lower (a patch of the bare tray floor taken for a leaf cell once its stack is
+    gone: the floor lies a cell's thickness below the lowest cell's top)."""
+    return postprocess_priors(ds, percentile, margin_m=margin_m)["min_top_z_m"]
+
+
+def postprocess_priors(ds: Dataset, percentile: float = 1.0, factor: float = 0.5, margin_m: float = 0.005) -> dict[str, dict[str, float]]:
+    """``size_prior`` and ``height_prior`` in one pass over the dataset's targets:
+    {"min_top_width_m": {class: m}, "min_top_z_m": {class: m}}."""
+    truth = TruthBuilder(ds)
+    widths: dict[str, list[float]] = {c: [] for c in CLASSES}
+    tops: dict[str, list[float]] = {c: [] for c in CLASSES}
+    for i in range(len(ds)):
+        for ci, _m, _top, det in truth(i, camera_image(ds, i)).targets:
+            widths[CLASSES[ci]].append(min(det.footprint[2], det.footprint[3]))
+            tops[CLASSES[ci]].append(det.top_z)
+    return {
+        "min_top_width_m": {c: round(factor * float(np.percentile(v, percentile)), 4) for c, v in widths.items() if v},
+        "min_top_z_m": {c: round(float(np.percentile(v, percentile)) - margin_m, 4) for c, v in tops.items() if v},
+    }
+
+
 def _iou(a: np.ndarray, b: np.ndarray) -> float:
     inter = np.count_nonzero(a & b)
     return inter / max(1, np.count_nonzero(a | b))

@@ -312,6 +312,7 @@ class LearnedPerception:
         score_threshold: float = 0.5,
         image_size: tuple[int, int] = (240, 320),
         min_top_width: dict[str, float] | None = None,
+        min_top_z: dict[str, float] | None = None,
     ):
         t0 = time.perf_counter()
         if threads is not None:
@@ -323,6 +324,8 @@ class LearnedPerception:
         # narrowest plausible top face per class, measured on the training set (evaluate.size_prior)
         self.postprocess = load_postprocess(Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS))
         self.min_top_width = dict(self.postprocess.get("min_top_width_m", {}) if min_top_width is None else min_top_width)
+        # lowest plausible top face per class (evaluate.height_prior); absent in older constants: no limit
+        self.min_top_z = dict(self.postprocess.get("min_top_z_m", {}) if min_top_z is None else min_top_z)
         net = net.to(memory_format=torch.channels_last)
         self._eager, self._traced_hw = _Decoded(net).eval(), tuple(image_size)
         with torch.inference_mode():
@@ -368,10 +371,13 @@ class LearnedPerception:
 
     def detection(self, inst: Instance, image: CameraImage, blocked: np.ndarray | None) -> Detection | None:
         """The 3-D detection of one instance, or None when it has no grippable top face or one narrower than
-        any object of its class shows (``min_top_width``)."""
+        any object of its class shows (``min_top_width``), or whose top lies below the lowest any object of its
+        class has (``min_top_z``: the bare tray floor is no leaf cell)."""
         cls = self.classes[inst.class_index]
         det = detection_from_mask(inst.mask, image.depth_m, image.K, image.T_world_cam, cls, inst.score, image.robot, blocked)
         if det is not None and min(det.footprint[2], det.footprint[3]) < self.min_top_width.get(cls, 0.0):
+            return None
+        if det is not None and det.top_z < self.min_top_z.get(cls, -np.inf):
             return None
         return det
 
