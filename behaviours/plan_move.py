@@ -38,9 +38,10 @@ def lift_top_z(sv, grasp_tool_z: float) -> float:
 
 
 def pick_corridor(sv, robot: str, track, q_pre: np.ndarray, T_pre: np.ndarray, ignore: frozenset[int]):
-    """The vertical moves a pick from the pregrasp ``q_pre`` will make, as configurations at the grasp and at
-    the top of the lift plus the column the object rises through; None if either end is unreachable or in
-    collision (``ignore``: the target and what it rests on)."""
+    """The vertical moves a pick from the pregrasp ``q_pre`` will make, as configurations at the grasp, halfway
+    up and at the top of the lift (the arm sweeps between them: two ends alone leave a gap at the elbow) plus
+    the column the object rises through; None if any is unreachable or in collision (``ignore``: the target
+    and what it rests on)."""
     motion = sv.motion
     T_grasp = T_pre.copy()
     T_grasp[2, 3] = track.grasp_point[2] + HOVER_M
@@ -52,10 +53,15 @@ def pick_corridor(sv, robot: str, track, q_pre: np.ndarray, T_pre: np.ndarray, i
     q_lift = motion.near_ik(robot, T_lift, q_grasp, ignore)
     if q_lift is None:
         return None
+    T_mid = T_grasp.copy()
+    T_mid[2, 3] = (T_grasp[2, 3] + T_lift[2, 3]) / 2
+    q_mid = motion.near_ik(robot, T_mid, q_grasp, ignore)
+    if q_mid is None:
+        return None
     cx, cy, sx, sy, yaw = track.footprint
     rise = T_lift[2, 3] - T_grasp[2, 3]
     column = (cx, cy, sx, sy, yaw, track.top_z - HELD_DEPTH_M, track.top_z + rise)
-    return [q_grasp, q_lift], column
+    return [q_grasp, q_mid, q_lift], column
 
 
 class PlanMove(DisasmBehaviour):
@@ -77,6 +83,7 @@ class PlanMove(DisasmBehaviour):
         self._retry_at = self.now
         self._give_up_at = self.now + RETRY_FOR_S
         self._corridor = None
+        self._replan = False  # the committed segment is an escape lift: plan the move itself after it
         if self.get_input("goal") == "pregrasp":
             self.sv.motion.scene.release(self.robot)
 
@@ -136,6 +143,13 @@ class PlanMove(DisasmBehaviour):
         goal = self.get_input("goal")
         motion = sv.motion
         motion.sync()
+        if goal != "pregrasp" and motion.held_in_place(robot):
+            # a lift that never happened (blocked, then given up): straight up first
+            T = motion.scene.arms[robot].kin.tool_pose(motion.start_q(robot))
+            T[2, 3] = lift_top_z(sv, T[2, 3])
+            segment = motion.commit(robot, motion.cartesian(robot, [T], frozenset(), "escape", check_held=False), "escape")
+            self._replan = True
+            return segment
         goal_q = self._goal_q(goal)
         if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
             return None
@@ -154,6 +168,9 @@ class PlanMove(DisasmBehaviour):
             return py_trees.common.Status.RUNNING
         if self._segment is not None and self._segment.aborted:
             return self.fail("protective stop")
+        if self._replan and self.now >= self._segment.end:
+            self._replan, self._planned, self._segment = False, False, None
+            return py_trees.common.Status.RUNNING
         if self._segment is None or self.now >= self._segment.end:
             if self.get_input("goal") == "home":
                 self.sv.reservations.release_zones(self.robot, self.now, at_home=True)

@@ -8,7 +8,7 @@ import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
-from bt_disasm.planning.errors import ConflictError, MotionError
+from bt_disasm.planning.errors import BlockedError, ConflictError, MotionError
 from bt_disasm.sim.kinematics import pose_matrix
 from bt_disasm.worldmodel import TrackState
 
@@ -60,7 +60,11 @@ class VacuumGrasp(DisasmBehaviour):
         try:
             self._segment = self.sv.motion.commit(self.robot, make(), label)
             self._pending = None
-        except ConflictError as e:
+        except (ConflictError, BlockedError) as e:  # others rest or pick in the way: they move on
+            if optional and isinstance(e, BlockedError):
+                self._segment = self._pending = None
+                self.sv.log("INFO", f"{self.robot}: skipping {label}: {e}")
+                return
             self._segment = None
             self._retry_at = self.now + RETRY_S
             if self.now >= self._give_up_at:

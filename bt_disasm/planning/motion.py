@@ -166,6 +166,16 @@ class MotionService:
                 return q
         return None
 
+    def held_in_place(self, robot: str) -> bool:
+        """Does ``robot`` hold an object that still sits where it rested (a lift that never happened)? Then
+        every joint-space plan starts in collision, and only a straight lift gets it out."""
+        if robot not in self.scene.held:
+            return False
+        q, others, margin = self.start_q(robot), self.others_rest(robot), self.opts.robot_margin
+        return not self.scene.state_valid(robot, q, others, frozenset(), margin) and self.scene.state_valid(
+            robot, q, others, frozenset(), margin, check_held=False
+        )
+
     # ------------------------------------------------------------------ planning
     def plan_to(self, robot: str, goal_q: np.ndarray, label: str, planner: str | None = None) -> Trajectory:
         """OMPL joint-space plan from where the robot will rest to ``goal_q``, time-parameterised
@@ -213,6 +223,8 @@ class MotionService:
                     raise MotionError(f"{robot}: {label}: Cartesian path leaves the reachable set")
                 q = cands[0]
                 if not self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin, check_held):
+                    if others and self.scene.state_valid(robot, q, None, ignore, check_held=check_held, robots=False):
+                        raise BlockedError(f"{robot}: {label}: Cartesian path blocked by another robot")
                     raise MotionError(f"{robot}: {label}: Cartesian path in collision")
                 qs.append(q)
                 tips.append(T[:3, 3])

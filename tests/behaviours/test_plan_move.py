@@ -1,0 +1,95 @@
+"""PlanMove and VacuumGrasp when another robot's pick corridor stands over a lift: the lift waits for it (the
+other robot moves on) instead of failing; and a robot left holding an object still in its resting place (its
+lift given up) gets out by a straight lift before the joint-space move, instead of planning from a start in
+collision forever."""
+
+import numpy as np
+
+from bt_disasm.executor import Episode, RunOptions
+
+TREE = """
+trees:
+  Main:
+    Sequence:
+      name: pick_one
+      memory: true
+      children:
+        - Perceive: {name: look, robot: ur10_1}
+        - RankTargets: {name: rank, robot: ur10_1, target: "{target}"}
+        - PlanMove: {name: to_pregrasp, robot: ur10_1, goal: pregrasp, target: "{target}"}
+        - FailureIsSuccess:
+            name: grasp_or_give_up
+            child:
+              VacuumGrasp: {name: grasp, robot: ur10_1, target: "{target}"}
+        - Retry:
+            name: retry_to_bin
+            num_failures: 1000
+            child:
+              PlanMove: {name: to_bin, robot: ur10_1, goal: drop, target: "{target}"}
+        - Drop: {name: drop, robot: ur10_1, target: "{target}"}
+"""
+
+
+def _run_with_a_claim_over_the_lift(tmp_path, release_when):
+    """ur10_2 (idle at home) claims a column over ur10_1's target while ur10_1 descends onto it; the claim is
+    given back when ``release_when(ep, t_claim)`` says so (the move to the bin is retried until then).
+    Returns the report, the claim and release times, ur10_1's committed segments and its kinematics."""
+    tree = tmp_path / "t.yaml"
+    tree.write_text(TREE)
+    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=60.0))
+    state: dict = {}
+    ctrl = ep.world.robots["ur10_1"].controller
+    scene = ep.services.motion.scene
+    segments = []
+    orig_commit = ctrl.commit
+
+    def commit(start, traj, label=""):
+        seg = orig_commit(start, traj, label)
+        segments.append(seg)
+        return seg
+
+    ctrl.commit = commit
+
+    def on_tick(ti):
+        if "claimed" not in state and segments and segments[-1].label == "approach":
+            T = scene.arms["ur10_1"].kin.tool_pose(segments[-1].traj.positions[-1])
+            cx, cy, z = T[:3, 3]
+            scene.claim("ur10_2", [], (cx, cy, 0.05, 0.05, 0.0, z + 0.05, z + 0.10))
+            state["claimed"] = ti.sim_time
+        elif "claimed" in state and "released" not in state and release_when(ep, state["claimed"]):
+            scene.release("ur10_2")
+            state["released"] = ti.sim_time
+
+    ep.on_tick = on_tick
+    try:
+        report = ep.run()
+    finally:
+        ep.close()
+    return report, state.get("claimed"), state.get("released"), segments, scene.arms["ur10_1"].kin
+
+
+def test_a_lift_under_another_robots_claim_waits_for_it_then_lifts(tmp_path):
+    report, t_claim, t_release, segments, _ = _run_with_a_claim_over_the_lift(tmp_path, lambda ep, t0: ep.world.time >= t0 + 4.0)
+    assert t_claim is not None and t_release is not None
+    assert report["status"] == "SUCCESS", report["events"][-5:]
+    assert report["removed"] == 1 and report["collisions"] == 0
+    lift = next(s for s in segments if s.label == "lift")
+    assert lift.start >= t_release - 1e-6  # it waited for the claim to go
+    assert "escape" not in [s.label for s in segments]
+
+
+def test_an_object_held_in_place_is_lifted_out_before_the_move_to_the_bin(tmp_path):
+    # the claim stays until the grasp has given up waiting for it: the object is held, still in the pack
+    report, t_claim, t_release, segments, kin = _run_with_a_claim_over_the_lift(
+        tmp_path, lambda ep, t0: any("grasp" in text and "lift" in text for _, lvl, text in ep.services.events if lvl == "WARN")
+    )
+    assert t_claim is not None and t_release is not None
+    labels = [s.label for s in segments]
+    assert "lift" not in labels
+    assert labels[-2:] == ["escape", "drop"], labels
+    assert report["status"] == "SUCCESS", report["events"][-5:]
+    assert report["removed"] == 1 and report["collisions"] == 0
+    escape = segments[-2]
+    assert escape.start >= t_release - 1e-6
+    a, b = (kin.tool_pose(q)[:3, 3] for q in (escape.traj.positions[0], escape.traj.positions[-1]))
+    assert np.linalg.norm(b[:2] - a[:2]) < 0.005 and b[2] - a[2] > 0.05  # straight up and out
