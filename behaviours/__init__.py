@@ -10,12 +10,12 @@ from .base import DisasmBehaviour
 from .drop import Drop
 from .perceive import Perceive
 from .plan_move import PlanMove
-from .rank_targets import RankTargets
+from .rank_targets import RankTargets, TargetKnown
 from .reserve_zone import ReserveZone
 from .utility import Holding, ReleaseReservations, WaitSim, WorkRemains
 from .vacuum_grasp import VacuumGrasp
 
-BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding)
+BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown)
 
 
 def registry() -> dict[str, type]:

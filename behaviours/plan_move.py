@@ -18,6 +18,7 @@ RETRY_S = 0.3  # after a conflict with where another robot will rest, look again
 RETRY_FOR_S = 20.0
 UNREACHABLE_FOR_S = 3.0  # a target this robot could not reach is left to others (or later) this long
 BLOCKED_FOR_S = 0.5  # ... and this long when only other robots were in the way (they move on)
+DROP_FIT_M = 0.06  # an object this much narrower than its bin both ways may be dropped turned a quarter turn
 
 
 def stack_bodies(sv, track) -> frozenset[int]:
@@ -135,6 +136,9 @@ class PlanMove(DisasmBehaviour):
             bin_long = 0.0 if b.size[0] >= b.size[1] else np.pi / 2
             yaw = bin_long if tr.grasp_tool_yaw is None else bin_long - (tr.long_axis_yaw - tr.grasp_tool_yaw)
             poses = motion.tool_poses_down(robot, point, yaw)
+            sx, sy = tr.footprint[2:4]
+            if max(sx, sy) + DROP_FIT_M <= min(b.size[0], b.size[1]):
+                return motion.ik_goal(robot, poses, q_ref)  # it fits either way round: any quarter turn
             return motion.ik_goal(robot, [poses[0], poses[2]], q_ref)  # aligned, or turned half a turn
         raise MotionError(f"unknown goal '{goal}' (goals: {', '.join(GOALS)})")
 

@@ -88,3 +88,24 @@ class RankTargets(DisasmBehaviour):
         self._set_output("target", cands[0].id)
         self.feedback_message = f"target {cands[0].label}"
         return py_trees.common.Status.SUCCESS
+
+
+class TargetKnown(RankTargets):
+    """SUCCESS when ``enabled`` and this robot already knows a target it may take now (what RankTargets would
+    choose from): after a drop it can go from the bin straight to it instead of first going home to look.
+    The look from home is what uncovers objects nobody has seen, so without such a target the robot goes."""
+
+    BT_NODE_KIND = "Condition"
+
+    INPUT_PORTS = {
+        **RankTargets.INPUT_PORTS,
+        "enabled": PortInformation(data_type=bool, required=False, default_value=True, description="false: always FAILURE"),
+    }
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        if not self.get_input("enabled"):
+            return py_trees.common.Status.FAILURE
+        cands = self.candidates()
+        self.feedback_message = f"next: {cands[0].label}" if cands else "nothing known"
+        return py_trees.common.Status.SUCCESS if cands else py_trees.common.Status.FAILURE

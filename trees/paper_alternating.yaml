@@ -10,4 +10,4 @@ trees:
       name: robots
       policy: success_on_all
       children:
-        - PerRobot: {ID: RobotWorker, zones: pack, hold: until_home, precedence: class}
+        - PerRobot: {ID: RobotWorker, zones: pack, hold: until_home, precedence: class, straight_on: false}

@@ -1,12 +1,13 @@
 # One robot's work loop (instantiated once per robot by PerRobot, in the robot's blackboard namespace).
 # Each cycle: look (the paper refreshes vision before every move), pick the best target, claim it, move
-# above it, grasp it, carry it to its bin, drop it, go home. A robot still holding something (its move to
+# above it, grasp it, carry it to its bin, drop it, then go straight on to a target it already knows
+# (straight_on) or go home to look again. A robot still holding something (its move to
 # the bin failed) picks nothing new: it keeps trying to put the object away first. If no target can be taken, give back any
 # claim (putting away anything still held), go home, and wait while work remains (another robot may
 # uncover more); stop when none is left.
 trees:
   RobotWorker:
-    _ports: {robot: "", zones: "", hold: until_exit, precedence: class}
+    _ports: {robot: "", zones: "", hold: until_exit, precedence: class, straight_on: true}
     Inverter:
       name: until_no_work
       child:
@@ -41,7 +42,12 @@ trees:
                                 child:
                                   PlanMove: {name: to_bin, robot: "{robot}", goal: drop, target: "{target}"}
                             - Drop: {name: drop, robot: "{robot}", target: "{target}"}
-                            - PlanMove: {name: to_home, robot: "{robot}", goal: home}
+                            - Selector:
+                                name: next_or_home
+                                memory: true
+                                children:
+                                  - TargetKnown: {name: straight_on, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}"}
+                                  - PlanMove: {name: to_home, robot: "{robot}", goal: home}
                       - Sequence:
                           name: recover_or_wait
                           memory: true

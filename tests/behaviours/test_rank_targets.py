@@ -1,0 +1,33 @@
+"""TargetKnown (the tree's straight_on step): after a drop, a robot that already knows a target it may take
+goes from the bin straight to it; one that knows none (after the cover: everything under it is unseen) goes
+home to look. ``--set RobotWorker.straight_on=false`` restores the paper's home-every-cycle protocol."""
+
+from bt_disasm.executor import Episode, RunOptions
+
+
+def _labels(overrides: dict) -> list[str]:
+    ep = Episode(RunOptions(cell="ur10_x1", perception="oracle", seed=0, time_limit_s=30.0, overrides=overrides))
+    ctrl = ep.world.robots["ur10_1"].controller
+    labels: list[str] = []
+    commit = ctrl.commit
+    ctrl.commit = lambda start, traj, label="": (labels.append(label), commit(start, traj, label))[1]
+    try:
+        ep.run()
+    finally:
+        ep.close()
+    return labels
+
+
+def _after_drops(labels: list[str]) -> list[str]:
+    return [labels[i + 1] for i, x in enumerate(labels[:-1]) if x == "drop"]
+
+
+def test_after_a_drop_a_known_target_is_taken_straight_from_the_bin():
+    after = _after_drops(_labels({}))
+    assert after[0] == "home"  # the cover: nothing under it has been seen yet
+    assert "pregrasp" in after[1:]  # later, the next screw / leaf cell is already known
+
+
+def test_straight_on_false_goes_home_after_every_drop():
+    after = _after_drops(_labels({"RobotWorker.straight_on": "false"}))
+    assert len(after) >= 3 and set(after) == {"home"}
