@@ -16,6 +16,8 @@ import numpy as np
 TOP_BAND_M = 0.004  # points within this of the top surface belong to it
 MIN_TOP_PIXELS = 12
 MIN_TOP_EXTENT_M = 0.008
+MIN_TOP_FILL = 0.35  # share of its bounding rectangle a top face covers (two side faces seen round a corner: an L)
+FILL_CELL_M = 0.005
 OCCLUDER_ABOVE_M = 0.05  # a neighbouring pixel this much higher than the top face is something in front of it
 # PyBullet's TinyRenderer puts pixel (u, v) at this offset from the pinhole model with the principal point at
 # (W/2, H/2); measured on rendered boxes (tests/perception/test_oracle.py keeps it honest).
@@ -82,6 +84,10 @@ def detection_from_mask(
     (cx, cy), (sx, sy), ang = rect
     if min(sx, sy) / 1000.0 < MIN_TOP_EXTENT_M:
         return None  # a side face, not a surface a cup can grip
+    cells = {(int(a), int(b)) for a, b in np.floor(top[:, :2] / FILL_CELL_M)}
+    rect_cells = max(1.0, (sx / 1000.0 / FILL_CELL_M + 1) * (sy / 1000.0 / FILL_CELL_M + 1))
+    if len(cells) / rect_cells < MIN_TOP_FILL:
+        return None  # the top edges of two side faces (an object under another, seen round its corner)
     h, w = mask.shape
     partial = bool(us.min() == 0 or vs.min() == 0 or us.max() == w - 1 or vs.max() == h - 1)
     top_z = float(np.median(top[:, 2]))
