@@ -57,6 +57,8 @@ class RankTargets(DisasmBehaviour):
                 continue  # this robot just failed to reach it: try the next best one
             if t.occluded:
                 continue  # seen only in part behind an arm or a carried object: wait for a clear view
+            if t.stale:
+                continue  # seen before what lay on it was lifted away: look again first
             if sv.model.covered(t) or np.linalg.norm(t.grasp_point - shoulder) > reach:
                 continue
             if not sv.cell.has_bin(self.robot, t.object_class):
