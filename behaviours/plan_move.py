@@ -105,8 +105,8 @@ class PlanMove(DisasmBehaviour):
         except (MotionError, KeyError) as e:
             self._error = str(e)
             if self.get_input("goal") == "pregrasp":
-                hold_off = BLOCKED_FOR_S if isinstance(e, BlockedError) else UNREACHABLE_FOR_S
-                self.sv.unreachable[(self.robot, self.get_input("target"))] = self.now + hold_off
+                blocked = isinstance(e, BlockedError)
+                self.sv.hold_off(self.robot, self.get_input("target"), BLOCKED_FOR_S if blocked else UNREACHABLE_FOR_S, blocked)
 
     def _goal_q(self, goal: str) -> np.ndarray:
         sv, robot = self.sv, self.robot

@@ -34,7 +34,9 @@ class RankTargets(DisasmBehaviour):
     }
     OUTPUT_PORTS = {"target": PortInformation(data_type=int, required=True, description="chosen track id")}
 
-    def candidates(self) -> list:
+    def candidates(self, blocked_count: bool = False) -> list:
+        """Targets this robot may take now, best first (``blocked_count``: also those only other robots are
+        in the way of)."""
         sv = self.sv
         rc = sv.cell.robot(self.robot)
         shoulder = np.array([rc.base_xyz[0], rc.base_xyz[1], rc.base_xyz[2] + 0.1273])
@@ -55,6 +57,8 @@ class RankTargets(DisasmBehaviour):
                 continue
             if sv.unreachable.get((self.robot, t.id), -1.0) > self.now:
                 continue  # this robot just failed to reach it: try the next best one
+            if not blocked_count and sv.blocked.get((self.robot, t.id), -1.0) > self.now:
+                continue  # other robots are in the way: try another one meanwhile
             if t.occluded:
                 continue  # seen only in part behind an arm or a carried object: wait for a clear view
             if t.stale:
@@ -95,19 +99,24 @@ class RankTargets(DisasmBehaviour):
 class TargetKnown(RankTargets):
     """SUCCESS when ``enabled`` and this robot already knows a target it may take now (what RankTargets would
     choose from): after a drop it can go from the bin straight to it instead of first going home to look.
-    The look from home is what uncovers objects nobody has seen, so without such a target the robot goes."""
+    The look from home is what uncovers objects nobody has seen, so without such a target the robot goes.
+    ``blocked_count``: a target that only other robots are in the way of counts too (waiting for it, the robot
+    stays where it is instead of going home and back)."""
 
     BT_NODE_KIND = "Condition"
 
     INPUT_PORTS = {
         **RankTargets.INPUT_PORTS,
         "enabled": PortInformation(data_type=bool, required=False, default_value=True, description="false: always FAILURE"),
+        "blocked_count": PortInformation(
+            data_type=bool, required=False, default_value=False, description="a target only other robots are in the way of counts"
+        ),
     }
     OUTPUT_PORTS = {}
 
     def update(self) -> py_trees.common.Status:
         if not self.get_input("enabled"):
             return py_trees.common.Status.FAILURE
-        cands = self.candidates()
+        cands = self.candidates(blocked_count=self.get_input("blocked_count"))
         self.feedback_message = f"next: {cands[0].label}" if cands else "nothing known"
         return py_trees.common.Status.SUCCESS if cands else py_trees.common.Status.FAILURE

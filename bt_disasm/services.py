@@ -48,9 +48,19 @@ class Services:
     current: dict[str, ObjectRecord] = field(default_factory=dict)  # robot -> record being worked on
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (time, level, text)
     last_frames: dict[str, Any] = field(default_factory=dict)  # robot -> (image, detections)
-    # (robot, track id) -> sim time until which that robot does not try that target again (it found no way
-    # to reach it: another arm rests over it, or its neighbours block every approach)
+    # (robot, track id) -> sim time until which that robot does not try that target again: ``unreachable``
+    # when it found no way to reach it, ``blocked`` when only other robots were in the way (they move on, so
+    # it is still work in sight: the robot waits where it is instead of going home to look for more)
     unreachable: dict[tuple[str, int], float] = field(default_factory=dict)
+    blocked: dict[tuple[str, int], float] = field(default_factory=dict)
+
+    def hold_off(self, robot: str, track_id: int, seconds: float, blocked: bool) -> None:
+        """Leave ``track_id`` to others (or to later) for ``seconds``; expired entries are dropped."""
+        now = self.world.time
+        for table in (self.unreachable, self.blocked):
+            for key in [k for k, until in table.items() if until <= now]:
+                del table[key]
+        (self.blocked if blocked else self.unreachable)[(robot, track_id)] = now + seconds
 
     def log(self, level: str, text: str) -> None:
         self.events.append((self.world.time, level, text))

@@ -70,6 +70,11 @@ trees:
                             - FailureIsSuccess:
                                 name: try_home
                                 child:
-                                  PlanMove: {name: back_home, robot: "{robot}", goal: home}
+                                  Selector:
+                                    name: wait_here_or_home
+                                    memory: true
+                                    children:
+                                      - TargetKnown: {name: work_in_sight, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}", blocked_count: true}
+                                      - PlanMove: {name: back_home, robot: "{robot}", goal: home}
                             - WorkRemains: {name: work_remains, robot: "{robot}"}
                             - WaitSim: {name: wait, seconds: 0.5}

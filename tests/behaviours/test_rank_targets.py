@@ -1,6 +1,7 @@
 """TargetKnown (the tree's straight_on step): after a drop, a robot that already knows a target it may take
 goes from the bin straight to it; one that knows none (after the cover: everything under it is unseen) goes
-home to look. ``--set RobotWorker.straight_on=false`` restores the paper's home-every-cycle protocol."""
+home to look. ``--set RobotWorker.straight_on=false`` restores the paper's home-every-cycle protocol.
+Hold-offs (a target left alone a while after a failed attempt) expire and are dropped."""
 
 from bt_disasm.executor import Episode, RunOptions
 
@@ -31,3 +32,17 @@ def test_after_a_drop_a_known_target_is_taken_straight_from_the_bin():
 def test_straight_on_false_goes_home_after_every_drop():
     after = _after_drops(_labels({"RobotWorker.straight_on": "false"}))
     assert len(after) >= 3 and set(after) == {"home"}
+
+
+def test_hold_offs_expire_and_are_dropped():
+    ep = Episode(RunOptions(cell="ur10_x1", perception="oracle", seed=0))
+    try:
+        sv = ep.services
+        sv.hold_off("ur10_1", 1, 0.5, blocked=True)  # only other robots were in the way
+        sv.hold_off("ur10_1", 2, 3.0, blocked=False)  # no way to reach it
+        assert sv.blocked == {("ur10_1", 1): 0.5} and sv.unreachable == {("ur10_1", 2): 3.0}
+        ep.world.time = 1.0
+        sv.hold_off("ur10_1", 3, 0.5, blocked=True)
+        assert sv.blocked == {("ur10_1", 3): 1.5} and sv.unreachable == {("ur10_1", 2): 3.0}
+    finally:
+        ep.close()
