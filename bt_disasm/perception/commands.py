@@ -127,6 +127,10 @@ def _train_cmd(args: argparse.Namespace) -> int:
     if ds is None:
         return 2
     eval_folders = _folders(args.eval_data)
+    absent = [f for f in eval_folders if not (f / "meta.json").is_file()] if len(eval_folders) > 1 else []
+    if absent:
+        err.print(f"[red]--eval-data: no dataset in {', '.join(map(str, absent))} (render several with `perception dataset` first)[/red]")
+        return 2
     if not eval_folders:
         eval_folders = [_ensure_dataset(None, args.eval_seed, args.eval_count, err, args.quiet)]
     elif len(eval_folders) == 1 and not (eval_folders[0] / "meta.json").is_file():
@@ -281,6 +285,9 @@ def _eval_cmd(args: argparse.Namespace) -> int:
     from .learned.infer import LearnedPerception
 
     console, err = Console(), Console(stderr=True)
+    if args.data and "," in args.data:
+        err.print(f"[red]eval --data takes one dataset folder per call, got '{args.data}'[/red]")
+        return 2
     folder = Path(args.data) if args.data else None
     folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell) if folder is None or not (folder / "meta.json").is_file() else folder
     ds = _load(folder, err)

@@ -117,7 +117,11 @@ def test_cli_multi_folder_train_and_calibrate(two_sets, tmp_path):
     # a folder without a dataset is an error, not a silent re-render
     missing = tmp_path / "nothing"
     assert commands._train_cmd(Namespace(**{**vars(args), "data": f"{a},{missing}"})) == 2
+    assert commands._train_cmd(Namespace(**{**vars(args), "eval_data": f"{missing},{b}"})) == 2
     assert not missing.exists()
+    # eval reads one folder per call: a list is an error, not a new dataset rendered into a folder named "a,b"
+    assert commands._eval_cmd(Namespace(data=f"{a},{b}", seed=1001, count=2, cell="ur10_x2", limit=0, weights=None, threads=1, report=None, quiet=True)) == 2
+    assert not (tmp_path / f"{a.name},{b.name}").exists()
 
 
 def test_cli_dataset_cell(tmp_path):
