@@ -74,7 +74,15 @@ trees:
                                     name: wait_here_or_home
                                     memory: true
                                     children:
-                                      - TargetKnown: {name: work_in_sight, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}", blocked_count: true}
+                                      - Sequence:
+                                          name: hands_free_work_in_sight
+                                          memory: true
+                                          children:
+                                            - Inverter:
+                                                name: not_holding
+                                                child:
+                                                  Holding: {name: holding_still, robot: "{robot}"}
+                                            - TargetKnown: {name: work_in_sight, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}", blocked_count: true}
                                       - PlanMove: {name: back_home, robot: "{robot}", goal: home}
                             - WorkRemains: {name: work_remains, robot: "{robot}"}
                             - WaitSim: {name: wait, seconds: 0.5}
