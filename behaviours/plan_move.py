@@ -38,6 +38,13 @@ def lift_top_z(sv, grasp_tool_z: float) -> float:
     return max(grasp_tool_z + sv.cell.lift_height_m, sv.pack.tray_top_z + HELD_DEPTH_M + 0.05)
 
 
+def lift_pose(sv, T: np.ndarray) -> np.ndarray:
+    """``T`` raised straight up to the lift height (``lift_top_z``): where a pick, or an escape from one, goes."""
+    up = np.array(T, dtype=float)
+    up[2, 3] = lift_top_z(sv, up[2, 3])
+    return up
+
+
 def pick_corridor(sv, robot: str, track, q_pre: np.ndarray, T_pre: np.ndarray, ignore: frozenset[int]):
     """The vertical moves a pick from the pregrasp ``q_pre`` will make, as configurations at the grasp, halfway
     up and at the top of the lift (the arm sweeps between them: two ends alone leave a gap at the elbow) plus
@@ -49,8 +56,7 @@ def pick_corridor(sv, robot: str, track, q_pre: np.ndarray, T_pre: np.ndarray, i
     q_grasp = motion.near_ik(robot, T_grasp, q_pre, ignore)
     if q_grasp is None:
         return None
-    T_lift = T_grasp.copy()
-    T_lift[2, 3] = lift_top_z(sv, T_grasp[2, 3])
+    T_lift = lift_pose(sv, T_grasp)
     q_lift = motion.near_ik(robot, T_lift, q_grasp, ignore)
     if q_lift is None:
         return None
@@ -149,8 +155,7 @@ class PlanMove(DisasmBehaviour):
         motion.sync()
         if goal != "pregrasp" and motion.held_in_place(robot):
             # a lift that never happened (blocked, then given up): straight up first
-            T = motion.scene.arms[robot].kin.tool_pose(motion.start_q(robot))
-            T[2, 3] = lift_top_z(sv, T[2, 3])
+            T = lift_pose(sv, motion.scene.arms[robot].kin.tool_pose(motion.start_q(robot)))
             segment = motion.commit(robot, motion.cartesian(robot, [T], frozenset(), "escape", check_held=False), "escape")
             self._replan = True
             return segment

@@ -13,7 +13,7 @@ from bt_disasm.sim.kinematics import pose_matrix
 from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
-from .plan_move import HOVER_M, RETRY_FOR_S, RETRY_S, lift_top_z, stack_bodies
+from .plan_move import HOVER_M, RETRY_FOR_S, RETRY_S, lift_pose, stack_bodies
 
 
 class VacuumGrasp(DisasmBehaviour):
@@ -114,9 +114,7 @@ class VacuumGrasp(DisasmBehaviour):
             sv.motion.scene.attach(robot, tr, q)
             sv.motion.sync()
             kin = sv.motion.scene.arms[robot].kin
-            T = kin.tool_pose(q)
-            up = T.copy()
-            up[2, 3] = lift_top_z(sv, T[2, 3])
+            up = lift_pose(sv, kin.tool_pose(q))
             twist = up.copy()
             a = math.radians(self.get_input("twist_deg"))
             Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])

@@ -84,7 +84,7 @@ def detection_from_mask(
     (cx, cy), (sx, sy), ang = rect
     if min(sx, sy) / 1000.0 < MIN_TOP_EXTENT_M:
         return None  # a side face, not a surface a cup can grip
-    cells = {(int(a), int(b)) for a, b in np.floor(top[:, :2] / FILL_CELL_M)}
+    cells = np.unique(np.floor(top[:, :2] / FILL_CELL_M).astype(np.int64), axis=0)
     rect_cells = max(1.0, (sx / 1000.0 / FILL_CELL_M + 1) * (sy / 1000.0 / FILL_CELL_M + 1))
     if len(cells) / rect_cells < MIN_TOP_FILL:
         return None  # the top edges of two side faces (an object under another, seen round its corner)

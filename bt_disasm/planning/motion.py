@@ -153,9 +153,14 @@ class MotionService:
         for q, T in cands:
             if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin) and (accept is None or accept(q, T)):
                 return q
-        if others and any(self.scene.state_valid(robot, q, None, ignore, robots=False) for q, _ in cands):
+        if any(self._only_robots_in_way(robot, q, others, ignore) for q, _ in cands):
             raise BlockedError(f"{robot}: every IK solution is blocked by another robot ({len(cands)} candidates)")
         raise MotionError(f"{robot}: no collision-free IK solution ({len(cands)} candidates)")
+
+    def _only_robots_in_way(self, robot: str, q, others: dict, ignore: frozenset[int], check_held: bool = True) -> bool:
+        """Is ``q`` (found invalid) clear of the cell, so that only other robots block it? Then it is worth
+        waiting for them (BlockedError), not giving the goal up (MotionError)."""
+        return bool(others) and self.scene.state_valid(robot, q, None, ignore, check_held=check_held, robots=False)
 
     def near_ik(self, robot: str, T: np.ndarray, q_near, ignore: frozenset[int] = frozenset()) -> np.ndarray | None:
         """The valid IK solution for ``T`` within a small joint step of ``q_near`` (same posture), or None."""
@@ -223,7 +228,7 @@ class MotionService:
                     raise MotionError(f"{robot}: {label}: Cartesian path leaves the reachable set")
                 q = cands[0]
                 if not self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin, check_held):
-                    if others and self.scene.state_valid(robot, q, None, ignore, check_held=check_held, robots=False):
+                    if self._only_robots_in_way(robot, q, others, ignore, check_held):
                         raise BlockedError(f"{robot}: {label}: Cartesian path blocked by another robot")
                     raise MotionError(f"{robot}: {label}: Cartesian path in collision")
                 qs.append(q)
