@@ -61,6 +61,8 @@ class RankTargets(DisasmBehaviour):
                 continue  # other robots are in the way: try another one meanwhile
             if t.occluded:
                 continue  # seen only in part behind an arm or a carried object: wait for a clear view
+            if t.stale:
+                continue  # seen before what lay on it was lifted away: look again first
             if sv.model.covered(t) or np.linalg.norm(t.grasp_point - shoulder) > reach:
                 continue
             if not sv.cell.has_bin(self.robot, t.object_class):

@@ -40,6 +40,7 @@ class Track:
     observations: int = 1
     partial: bool = False
     occluded: bool = False  # its best view so far was partly hidden by something above it
+    stale: bool = False  # what lay on it has been lifted away since it was last seen: look again first
     state: TrackState = TrackState.DETECTED
     owner: str | None = None
     misses: int = 0
@@ -149,6 +150,7 @@ class WorldModel:
                     tr.partial, tr.occluded = d.partial, d.occluded
                 tr.observations += 1
                 tr.last_seen = t
+                tr.stale = False
                 tr.confidence = max(tr.confidence, d.score)
                 tr.cameras.add(d.camera)
                 tr.misses = 0
@@ -176,6 +178,12 @@ class WorldModel:
 
     def set_state(self, track_id: int, state: TrackState, owner: str | None = None) -> None:
         tr = self.tracks[track_id]
+        if state == TrackState.GRASPED:
+            # what it covered was seen only in part (a side face under it): that view says little about
+            # where its top face is, so nobody picks it before a fresh look
+            for o in self.active():
+                if o.id != tr.id and o.top_z < tr.top_z - 0.002 and footprint_overlap(o, tr) > 0.02:
+                    o.stale = True
         tr.state = state
         tr.owner = owner
         self.version += 1
