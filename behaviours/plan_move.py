@@ -3,6 +3,8 @@ commitment, then execution over ticks in sim time (RUNNING until the arm arrives
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
@@ -19,6 +21,9 @@ RETRY_FOR_S = 20.0
 UNREACHABLE_FOR_S = 3.0  # a target this robot could not reach is left to others (or later) this long
 BLOCKED_FOR_S = 0.5  # ... and this long when only other robots were in the way (they move on)
 DROP_FIT_M = 0.06  # an object this much narrower than its bin both ways may be dropped turned a quarter turn
+# a way round another robot this much longer than the straight move it blocks is worth waiting for it to move
+# on (it rests at the start of a pick or a drop for a second or two), for up to DETOUR_WAIT_S
+DETOUR_RATIO, DETOUR_SLACK_S, DETOUR_WAIT_S = 1.5, 0.7, 2.0
 
 
 def stack_bodies(sv, track) -> frozenset[int]:
@@ -89,6 +94,7 @@ class PlanMove(DisasmBehaviour):
         self._planned = False
         self._retry_at = self.now
         self._give_up_at = self.now + RETRY_FOR_S
+        self._detour_until = self.now + DETOUR_WAIT_S
         self._corridor = None
         self._replan = False  # the committed segment is an escape lift: plan the move itself after it
         if self.get_input("goal") == "pregrasp":
@@ -163,10 +169,28 @@ class PlanMove(DisasmBehaviour):
         if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
             return None
         traj = motion.plan_to(robot, goal_q, goal, planner=self.get_input("planner") or None)
+        if self.now < self._detour_until and motion.others_rest(robot):
+            self._check_detour(goal, goal_q, traj.duration)
         segment = motion.commit(robot, traj, goal)
         if goal == "pregrasp" and self._corridor is not None:
             motion.scene.claim(robot, *self._corridor)  # the others keep out of the coming descent and lift
         return segment
+
+    def _check_detour(self, goal: str, goal_q: np.ndarray, duration: float) -> None:
+        """ConflictError (wait and plan again) if the others force a long way round, or a far-off goal, where
+        the cell alone allows a straight move much shorter."""
+        motion, robot = self.sv.motion, self.robot
+        if goal == "home":
+            free_q = goal_q
+        else:
+            T = motion.scene.arms[robot].kin.tool_pose(goal_q)
+            poses = motion.tool_poses_down(robot, T[:3, 3], math.atan2(T[1, 0], T[0, 0]))
+            free_q = motion.unobstructed_goal(robot, poses, motion.start_q(robot))
+        if free_q is None:
+            return
+        direct = motion.direct_duration(robot, free_q)
+        if direct is not None and duration > DETOUR_RATIO * direct + DETOUR_SLACK_S:
+            raise ConflictError(f"{robot}: {goal}: the way round another robot takes {duration:.1f} s, the straight move {direct:.1f} s")
 
     def update(self) -> py_trees.common.Status:
         if not self._planned and self._error is None and self.now >= self._retry_at:

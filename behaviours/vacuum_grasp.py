@@ -1,4 +1,8 @@
-"""VacuumGrasp: Cartesian approach to the grasp point, contact, attach, Cartesian lift, then the paper's twist."""
+"""VacuumGrasp: Cartesian approach to the grasp point, contact, attach, Cartesian lift, then the paper's twist.
+
+SUCCESS comes once the lift and the twist are committed, not once they have run: the next behaviour (the move to
+the bin) plans from where they end and is committed right behind them, so the other robots see this arm's whole
+way out of the pack in time and move in behind it (pipelined picks) instead of waiting for it to stop."""
 
 from __future__ import annotations
 
@@ -17,7 +21,7 @@ from .plan_move import HOVER_M, RETRY_FOR_S, RETRY_S, lift_pose, stack_bodies
 
 
 class VacuumGrasp(DisasmBehaviour):
-    """Descend onto the target, attach it by suction on contact, lift it clear of the tray and twist."""
+    """Descend onto the target, attach it by suction on contact, commit the lift clear of the tray and the twist."""
 
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
@@ -82,52 +86,62 @@ class VacuumGrasp(DisasmBehaviour):
     def update(self) -> py_trees.common.Status:
         if self._pending is not None and self._error is None and self.now >= self._retry_at:
             self._try()
-        if self._error is not None:
-            return self.fail(self._error)
         sv, robot = self.sv, self.robot
-        if self._segment is not None and self._segment.aborted:
-            return self.fail("protective stop")
-        if self._pending is not None or (self._segment is not None and self.now < self._segment.end):
-            return py_trees.common.Status.RUNNING
-        if self._phase == "descend":
-            gripper = sv.grippers[robot]
-            touched = gripper.sense()
-            if touched is None or not gripper.attach(touched):
-                # back out the way it came: left hovering in the pack, every later plan would start in
-                # collision with the perceived target
-                self._reason = "no contact at the suction cup"
-                # the cup was where the track says the top face is and felt nothing: that track is wrong (a
-                # stale or misplaced detection); if the object is there, the next look makes a fresh track
-                sv.model.set_state(self._track.id, TrackState.LOST)
-                self._phase = "retreat"
-                self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
-                return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
-            tr = self._track
-            tr.object_name = touched
-            T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
-            tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
-            sv.model.set_state(tr.id, TrackState.GRASPED, robot)
-            rec = sv.current.get(robot)
-            if rec is not None:
-                rec.name, rec.t_grasp = touched, self.now
-            q = sv.motion.start_q(robot)
-            sv.motion.scene.attach(robot, tr, q)
-            sv.motion.sync()
-            kin = sv.motion.scene.arms[robot].kin
-            up = lift_pose(sv, kin.tool_pose(q))
-            twist = up.copy()
-            a = math.radians(self.get_input("twist_deg"))
-            Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
-            twist[:3, :3] = up[:3, :3] @ Rz
-            self._twist = twist
-            self._phase = "lift"
-            # straight up out of its resting place: the held object cannot hit what it rested on
-            self._start(lambda: sv.motion.cartesian(robot, [up], frozenset(), "lift", check_held=False), "lift")
-            return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
-        if self._phase == "retreat":
-            return self.fail(self._reason)
-        if self._phase == "lift":
-            self._phase = "twist"
-            self._start(lambda: sv.motion.cartesian(robot, [self._twist], frozenset(), "twist"), "twist", optional=True)
-            return py_trees.common.Status.RUNNING if self._error is None else self.fail(self._error)
-        return py_trees.common.Status.SUCCESS
+        while True:
+            if self._error is not None:
+                return self.fail(self._error)
+            if self._segment is not None and self._segment.aborted:
+                return self.fail("protective stop")
+            if self._pending is not None:
+                return py_trees.common.Status.RUNNING
+            if self._phase in ("descend", "retreat") and self._segment is not None and self.now < self._segment.end:
+                return py_trees.common.Status.RUNNING  # contact is felt only once the cup is down
+            if self._phase == "descend":
+                self._on_contact()
+            elif self._phase == "retreat":
+                return self.fail(self._reason)
+            elif self._phase == "lift":
+                self._phase = "twist"
+                self._start(lambda: sv.motion.cartesian(robot, [self._twist], frozenset(), "twist"), "twist", optional=True)
+            else:
+                # lift and twist are committed: succeed now, not when they have run, so the move to the bin
+                # is planned from where they end and committed behind them, and the other robots see this
+                # arm's whole way out of the pack in time (they time their own moves in right behind it)
+                return py_trees.common.Status.SUCCESS
+
+    def _on_contact(self) -> None:
+        """The cup is down: attach what it touches and commit the lift, or back out if it felt nothing."""
+        sv, robot = self.sv, self.robot
+        gripper = sv.grippers[robot]
+        touched = gripper.sense()
+        if touched is None or not gripper.attach(touched):
+            # back out the way it came: left hovering in the pack, every later plan would start in
+            # collision with the perceived target
+            self._reason = "no contact at the suction cup"
+            # the cup was where the track says the top face is and felt nothing: that track is wrong (a
+            # stale or misplaced detection); if the object is there, the next look makes a fresh track
+            sv.model.set_state(self._track.id, TrackState.LOST)
+            self._phase = "retreat"
+            self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
+            return
+        tr = self._track
+        tr.object_name = touched
+        T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
+        tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
+        sv.model.set_state(tr.id, TrackState.GRASPED, robot)
+        rec = sv.current.get(robot)
+        if rec is not None:
+            rec.name, rec.t_grasp = touched, self.now
+        q = sv.motion.start_q(robot)
+        sv.motion.scene.attach(robot, tr, q)
+        sv.motion.sync()
+        kin = sv.motion.scene.arms[robot].kin
+        up = lift_pose(sv, kin.tool_pose(q))
+        twist = up.copy()
+        a = math.radians(self.get_input("twist_deg"))
+        Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
+        twist[:3, :3] = up[:3, :3] @ Rz
+        self._twist = twist
+        self._phase = "lift"
+        # straight up out of its resting place: the held object cannot hit what it rested on
+        self._start(lambda: sv.motion.cartesian(robot, [up], frozenset(), "lift", check_held=False), "lift")

@@ -144,12 +144,8 @@ class MotionService:
     def ik_goal(self, robot: str, poses: list[np.ndarray], q_ref, ignore: frozenset[int] = frozenset(), accept=None) -> np.ndarray:
         """The collision-free IK solution closest to ``q_ref`` (weighted towards the big joints) over all
         ``poses``; ``accept(q, T)`` may veto a candidate (e.g. when the approach below it is blocked)."""
-        arm = self.scene.arms[robot]
         others = self.others_rest(robot)
-        cands: list[tuple[np.ndarray, np.ndarray]] = []
-        for T in poses:
-            cands += [(q, T) for q in arm.kin.ik_tool_candidates(T, q_ref, arm.lower, arm.upper)]
-        cands.sort(key=lambda c: float(np.sum(np.abs(c[0] - q_ref) * np.array([2, 2, 1.5, 1, 1, 0.5]))))
+        cands = self._ik_candidates(robot, poses, q_ref)
         for q, T in cands:
             if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin) and (accept is None or accept(q, T)):
                 return q
@@ -181,6 +177,29 @@ class MotionService:
             robot, q, others, frozenset(), margin, check_held=False
         )
 
+    def _ik_candidates(self, robot: str, poses: list[np.ndarray], q_ref) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Every IK solution (q, pose) over ``poses``, closest to ``q_ref`` first (the big joints weigh most)."""
+        arm = self.scene.arms[robot]
+        cands = [(q, T) for T in poses for q in arm.kin.ik_tool_candidates(T, q_ref, arm.lower, arm.upper)]
+        cands.sort(key=lambda c: float(np.sum(np.abs(c[0] - q_ref) * np.array([2, 2, 1.5, 1, 1, 0.5]))))
+        return cands
+
+    def unobstructed_goal(self, robot: str, poses: list[np.ndarray], q_ref) -> np.ndarray | None:
+        """The IK goal ``ik_goal`` would pick if no other robot were there (None if the cell alone rules
+        every solution out)."""
+        cands = self._ik_candidates(robot, poses, q_ref)
+        return next((q for q, _ in cands if self.scene.state_valid(robot, q, None, robots=False)), None)
+
+    def direct_duration(self, robot: str, goal_q: np.ndarray, step_rad: float = 0.05) -> float | None:
+        """Duration of the straight joint-space move from where ``robot`` will rest to ``goal_q`` if only the
+        cell (not the other robots) is in its way; None if the cell blocks it."""
+        start = self.start_q(robot)
+        n = max(2, int(math.ceil(float(np.max(np.abs(goal_q - start))) / step_rad)) + 1)
+        for f in np.linspace(0.0, 1.0, n)[1:-1]:
+            if not self.scene.state_valid(robot, start + f * (goal_q - start), None, robots=False):
+                return None
+        return time_parameterize(np.vstack([start, goal_q]), self.opts.vmax, self.opts.amax, method="trapezoid").duration
+
     # ------------------------------------------------------------------ planning
     def plan_to(self, robot: str, goal_q: np.ndarray, label: str, planner: str | None = None) -> Trajectory:
         """OMPL joint-space plan from where the robot will rest to ``goal_q``, time-parameterised
@@ -191,7 +210,10 @@ class MotionService:
         margin = self.opts.robot_margin
 
         def valid(q) -> bool:
-            return self.scene.state_valid(robot, q, others, frozenset(), margin)
+            # the way there may pass through another robot's claimed corridor (its descent and lift, not
+            # committed yet, are checked in time against this move when they are); only the goal, from
+            # ik_goal, must keep out of it
+            return self.scene.state_valid(robot, q, others, frozenset(), margin, claims=False)
 
         self._query += 1
         self.stats.queries += 1

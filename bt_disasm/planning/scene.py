@@ -242,10 +242,12 @@ class PlanningScene:
         robot_margin: float = 0.0,
         check_held: bool = True,
         robots: bool = True,
+        claims: bool = True,
     ) -> bool:
         """``robot`` at ``q`` is free of self, fixture, track and other-robot collisions (and so is what it
         holds, unless ``check_held`` is off: a vertical lift out of a resting place cannot hit what is below).
-        ``robots=False`` ignores the other robots altogether (is the pose blocked by them or by the cell?)."""
+        ``robots=False`` ignores the other robots altogether (is the pose blocked by them or by the cell?);
+        ``claims=False`` ignores their claimed pick corridors (a pose passed through, not rested at)."""
         self.checks += 1
         c = self.client
         arm = self.arms[robot]
@@ -285,7 +287,7 @@ class PlanningScene:
                 theirs = self._bodies(n)
                 if any(p.getClosestPoints(b, ob, robot_margin, physicsClientId=c) for b in bodies for ob in theirs):
                     return False
-        if others:
+        if others and claims:
             gap = max(robot_margin, self.clearance)
             for n in others:
                 for g in self.claims.get(n, []):

@@ -93,3 +93,49 @@ def test_an_object_held_in_place_is_lifted_out_before_the_move_to_the_bin(tmp_pa
     assert escape.start >= t_release - 1e-6
     a, b = (kin.tool_pose(q)[:3, 3] for q in (escape.traj.positions[0], escape.traj.positions[-1]))
     assert np.linalg.norm(b[:2] - a[:2]) < 0.005 and b[2] - a[2] > 0.05  # straight up and out
+
+
+def test_the_move_to_the_bin_is_committed_behind_the_lift_before_the_lift_has_run(tmp_path):
+    # pipelined picks: VacuumGrasp succeeds once lift and twist are committed, so the move to the bin is planned
+    # from where they end and queued right behind them while the arm is still in the pack
+    tree = tmp_path / "t.yaml"
+    tree.write_text(TREE)
+    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=60.0))
+    ctrl = ep.world.robots["ur10_1"].controller
+    committed = []  # (sim time of the commit, segment)
+    orig_commit = ctrl.commit
+
+    def commit(start, traj, label=""):
+        seg = orig_commit(start, traj, label)
+        committed.append((ep.world.time, seg))
+        return seg
+
+    ctrl.commit = commit
+    try:
+        report = ep.run()
+    finally:
+        ep.close()
+    assert report["status"] == "SUCCESS" and report["removed"] == 1 and report["collisions"] == 0
+    by_label = {seg.label: (t, seg) for t, seg in committed}
+    assert {"approach", "lift", "twist", "drop"} <= set(by_label), list(by_label)
+    t_lift, lift = by_label["lift"]
+    _, twist = by_label["twist"]
+    t_drop, drop = by_label["drop"]
+    assert t_drop < lift.end  # planned while the lift was still to run
+    assert abs(drop.start - twist.end) < 1e-6  # and it starts the moment the twist ends
+    assert t_lift >= by_label["approach"][1].end - 1e-6  # the lift is committed only once the cup is down
+
+
+def test_a_claimed_corridor_keeps_rests_out_but_not_moves_through_it():
+    ep = Episode(RunOptions(cell="ur10_x2", perception="oracle", seed=0))
+    try:
+        motion, scene = ep.services.motion, ep.services.motion.scene
+        q = np.asarray(ep.cell.robot("ur10_1").home_q, dtype=float)
+        others = motion.others_rest("ur10_1")
+        assert scene.state_valid("ur10_1", q, others, robot_margin=motion.opts.robot_margin)
+        x, y, z = scene.arms["ur10_1"].kin.tool_pose(q)[:3, 3]
+        scene.claim("ur10_2", [], (x, y, 0.05, 0.05, 0.0, z - 0.05, z + 0.05))  # a column through ur10_1's tool
+        assert not scene.state_valid("ur10_1", q, others, robot_margin=motion.opts.robot_margin)
+        assert scene.state_valid("ur10_1", q, others, robot_margin=motion.opts.robot_margin, claims=False)
+    finally:
+        ep.close()
