@@ -71,3 +71,29 @@ class Holding(DisasmBehaviour):
     def update(self) -> py_trees.common.Status:
         held = self.sv.grippers[self.robot].held is not None
         return py_trees.common.Status.SUCCESS if held else py_trees.common.Status.FAILURE
+
+
+class ClearOfPack(DisasmBehaviour):
+    """SUCCESS when this robot's tool, where the arm will rest, is out of the space where the picks happen: not
+    over the tray's footprint (grown by ``margin_m``) below ``height_m`` above the tray's top (home poses look
+    down from higher up). A robot that waits for blocked work must not wait there: left at a pregrasp whose
+    pick failed, it would stand in the way of the very robots it waits for."""
+
+    BT_NODE_KIND = "Condition"
+
+    INPUT_PORTS = {
+        "robot": ROBOT_PORT,
+        "margin_m": PortInformation(data_type=float, required=False, default_value=0.1, description="added to the tray's footprint"),
+        "height_m": PortInformation(data_type=float, required=False, default_value=0.3, description="above the tray's top"),
+    }
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        sv = self.sv
+        q = sv.motion.start_q(self.robot)
+        x, y, z = sv.motion.scene.arms[self.robot].kin.tool_pose(q)[:3, 3]
+        ox, oy, _ = sv.pack.origin
+        sx, sy, _ = sv.pack.tray.outer
+        m = self.get_input("margin_m")
+        over = abs(x - ox) <= sx / 2 + m and abs(y - oy) <= sy / 2 + m and z < sv.pack.tray_top_z + self.get_input("height_m")
+        return py_trees.common.Status.FAILURE if over else py_trees.common.Status.SUCCESS

@@ -4,7 +4,8 @@
 # (straight_on) or go home to look again. A robot still holding something (its move to
 # the bin failed) picks nothing new: it keeps trying to put the object away first. If no target can be taken, give back any
 # claim (putting away anything still held), go home, and wait while work remains (another robot may
-# uncover more); stop when none is left.
+# uncover more); stop when none is left. A robot with free hands whose known work is only blocked by the others
+# waits where it is instead of going home, unless that is over the pack (where it would block them in turn).
 trees:
   RobotWorker:
     _ports: {robot: "", zones: "", hold: until_exit, precedence: class, straight_on: true}
@@ -82,6 +83,7 @@ trees:
                                                 name: not_holding
                                                 child:
                                                   Holding: {name: holding_still, robot: "{robot}"}
+                                            - ClearOfPack: {name: not_over_the_pack, robot: "{robot}"}
                                             - TargetKnown: {name: work_in_sight, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}", blocked_count: true}
                                       - PlanMove: {name: back_home, robot: "{robot}", goal: home}
                             - WorkRemains: {name: work_remains, robot: "{robot}"}
