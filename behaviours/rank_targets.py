@@ -14,7 +14,6 @@ from bt_disasm.worldmodel import TrackState
 from .base import ROBOT_PORT, DisasmBehaviour
 
 
-CLASS_STEP_M = 0.5  # with physical precedence, one class of priority weighs like this much extra distance
 YIELD_WEIGHT = 0.5  # how strongly a robot leaves a target to another robot that is nearer to it
 CROWD_RADIUS_M = 0.35  # targets this close to one another robot is picking crowd it (arms too close to work)
 CROWD_WEIGHT = 1.0
@@ -22,7 +21,9 @@ CROWD_WEIGHT = 1.0
 
 class RankTargets(DisasmBehaviour):
     """``precedence: class`` is the paper's rule (nothing of a lower class while a higher one remains);
-    ``physical`` makes every uncovered object a candidate, ordered by class priority, distance and by how much
+    ``physical`` makes every uncovered object a candidate, ordered by distance (plus ``class_step_m`` per class
+    of priority: 0 by default, since sending every robot to the screws first crowds them into the middle of the
+    pack while the leaf-cell stacks, the longest chains of work, wait), by how much
     nearer another robot is (so robots keep to their side and none idles while reachable work remains), and
     away from the targets the others are picking (arms side by side over neighbouring stacks block each other). A robot
     only takes objects it has a bin for."""
@@ -31,6 +32,9 @@ class RankTargets(DisasmBehaviour):
         "robot": ROBOT_PORT,
         "reach_fraction": PortInformation(data_type=float, required=False, default_value=0.85, description="of the 1.3 m UR10 reach"),
         "precedence": PortInformation(data_type=str, required=False, default_value="class", description="class | physical"),
+        "class_step_m": PortInformation(
+            data_type=float, required=False, default_value=0.0, description="physical: extra distance per class of priority"
+        ),
     }
     OUTPUT_PORTS = {"target": PortInformation(data_type=int, required=True, description="chosen track id")}
 
@@ -72,6 +76,8 @@ class RankTargets(DisasmBehaviour):
         others = [r for r in sv.cell.robots if r.name != self.robot]
         busy_at = [t.grasp_point[:2] for t in active if t.state in (TrackState.CLAIMED, TrackState.GRASPED) and t.owner != self.robot]
 
+        class_step = self.get_input("class_step_m")
+
         def cost(t) -> tuple:
             mine = math.dist(t.grasp_point, base)
             if mode == "class":
@@ -80,7 +86,7 @@ class RankTargets(DisasmBehaviour):
                 (math.dist(t.grasp_point, o.base_xyz) for o in others if sv.cell.has_bin(o.name, t.object_class)), default=math.inf
             )
             crowd = sum(max(0.0, CROWD_RADIUS_M - math.dist(t.grasp_point[:2], p)) for p in busy_at)
-            c = priority.get(t.object_class, len(priority)) * CLASS_STEP_M + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other) + CROWD_WEIGHT * crowd
+            c = priority.get(t.object_class, len(priority)) * class_step + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other) + CROWD_WEIGHT * crowd
             return (round(c, 9), t.id)
 
         out.sort(key=cost)

@@ -35,10 +35,12 @@ def test_default_episode_removes_everything_safely(episode):
     for o in r["objects"]:
         assert {"name", "class", "robot", "t_start", "t_end", "removal_time_s", "path_length_m"} <= set(o)
         assert o["removal_time_s"] > 0 and o["path_length_m"] > 0
-    # the cover first, every screw before any cable (precedence), leaf cells last
+    # physical precedence: the cover first, each cable after the screws that hold it, the module after both cables
     order = r["removal_order"]
     assert order[0] == "Battery_Top"
-    assert max(order.index(f"Screw_{i}") for i in range(1, 5)) < min(order.index("Cable_1"), order.index("Cable_2"))
+    assert max(order.index("Screw_1"), order.index("Screw_2")) < order.index("Cable_1")
+    assert max(order.index("Screw_3"), order.index("Screw_4")) < order.index("Cable_2")
+    assert max(order.index("Cable_1"), order.index("Cable_2")) < order.index("Battery_Module")
     assert r["planning"]["queries"] > 0 and r["planning"]["median_ms"] > 0
 
 

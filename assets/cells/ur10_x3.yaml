@@ -2,8 +2,9 @@
 # part of it: ur10_1 the two western leaf-cell stacks, ur10_2 and ur10_3 one eastern stack each.
 # Each robot's bins lie in its own left-rear sector (where its home posture already points): ur10_1's layout
 # turned with the robot, every bin axis-aligned, pushed apart until none overlap, within 1 m of its robot.
-# A robot takes only objects it has a bin for: ur10_1 has the one cover bin (cover, leaf cells, screws), the
-# others have module, cable, plate, leaf-cell and screw bins.
+# A robot takes only objects it has a bin for: ur10_2 has the one cover bin (north of it: ur10_1 alone works the
+# two western stacks, so the cover goes to one of the pair in the east), ur10_1 has leaf-cell and screw bins,
+# ur10_2 and ur10_3 module, cable, plate, leaf-cell and screw bins.
 name: ur10_x3
 table_size: [3.4, 3.4, 0.05]
 robots:
@@ -23,9 +24,9 @@ robots:
     home_q: [2.4593, -2.2921, 1.7499, -1.0286, -1.5708, -2.253]
     color: [90, 180, 90]
 bins:
-  - {name: battery_top_bin_1, class: battery_top, robot: ur10_1, center: [-1.05, 0.70], size: [0.70, 0.50, 0.10]}
   - {name: leaf_cell_bin_1, class: leaf_cell, robot: ur10_1, center: [-0.48, 0.62], size: [0.34, 0.34, 0.12]}
   - {name: screw_bin_1, class: screw, robot: ur10_1, center: [-0.95, 0.25], size: [0.24, 0.24, 0.10]}
+  - {name: battery_top_bin_2, class: battery_top, robot: ur10_2, center: [0.10, 1.25], size: [0.70, 0.50, 0.10]}
   - {name: battery_module_bin_2, class: battery_module, robot: ur10_2, center: [1.26, 0.84], size: [0.46, 0.30, 0.10]}
   - {name: cable_bin_2, class: cable, robot: ur10_2, center: [0.92, 0.48], size: [0.26, 0.26, 0.10]}
   - {name: plate_bin_2, class: plate, robot: ur10_2, center: [1.28, 0.35], size: [0.30, 0.30, 0.10]}
