@@ -1,6 +1,6 @@
 """Shipped cells: every object within reach of some robot; the 1-, 3- and 4-robot cells complete the pack with
-the default tree, without a collision (the two-robot cell is covered by test_episode.py). The 3-robot cell
-uses oracle perception: with the learned model one object of seed 0 ends in another class's bin."""
+the default tree and their own (learned) perception, without a collision (the two-robot cell is covered by
+test_episode.py)."""
 
 import json
 
@@ -16,11 +16,10 @@ def test_every_object_is_within_reach_of_some_robot(cell):
     assert all(reach.values()), [o for o, r in reach.items() if not r]
 
 
-@pytest.mark.parametrize("cell, perception", [("ur10_x1", None), ("ur10_x3", "oracle"), ("ur10_x4", None)])
-def test_cell_completes_the_pack(tmp_path, cell, perception):
+@pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x3", "ur10_x4"])
+def test_cell_completes_the_pack(tmp_path, cell):
     out = tmp_path / "r.json"
-    extra = ["--perception", perception] if perception else []
-    code = main(["run", "--cell", cell, "--seed", "0", "--report", str(out), "--no-rrd", "--quiet", *extra])
+    code = main(["run", "--cell", cell, "--seed", "0", "--report", str(out), "--no-rrd", "--quiet"])
     r = json.loads(out.read_text())
     assert code == 0, r["status"]
     assert r["removed"] == r["total"] == 24 and r["in_correct_bin"] == 24
