@@ -30,29 +30,36 @@ trees:
 """
 
 
-def _run_with_a_claim_over_the_lift(tmp_path, release_when):
-    """ur10_2 (idle at home) claims a column over ur10_1's target while ur10_1 descends onto it; the claim is
-    given back when ``release_when(ep, t_claim)`` says so (the move to the bin is retried until then).
-    Returns the report, the claim and release times, ur10_1's committed segments and its kinematics."""
+def _pick_one_episode(tmp_path) -> tuple[Episode, list]:
+    """ur10_1 picks one object with TREE; the list fills with (sim time of the commit, segment) for each of
+    ur10_1's commitments."""
     tree = tmp_path / "t.yaml"
     tree.write_text(TREE)
     ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=60.0))
-    state: dict = {}
     ctrl = ep.world.robots["ur10_1"].controller
-    scene = ep.services.motion.scene
-    segments = []
+    committed: list = []
     orig_commit = ctrl.commit
 
     def commit(start, traj, label=""):
         seg = orig_commit(start, traj, label)
-        segments.append(seg)
+        committed.append((ep.world.time, seg))
         return seg
 
     ctrl.commit = commit
+    return ep, committed
+
+
+def _run_with_a_claim_over_the_lift(tmp_path, release_when):
+    """ur10_2 (idle at home) claims a column over ur10_1's target while ur10_1 descends onto it; the claim is
+    given back when ``release_when(ep, t_claim)`` says so (the move to the bin is retried until then).
+    Returns the report, the claim and release times, ur10_1's committed segments and its kinematics."""
+    ep, committed = _pick_one_episode(tmp_path)
+    state: dict = {}
+    scene = ep.services.motion.scene
 
     def on_tick(ti):
-        if "claimed" not in state and segments and segments[-1].label == "approach":
-            T = scene.arms["ur10_1"].kin.tool_pose(segments[-1].traj.positions[-1])
+        if "claimed" not in state and committed and committed[-1][1].label == "approach":
+            T = scene.arms["ur10_1"].kin.tool_pose(committed[-1][1].traj.positions[-1])
             cx, cy, z = T[:3, 3]
             scene.claim("ur10_2", [], (cx, cy, 0.05, 0.05, 0.0, z + 0.05, z + 0.10))
             state["claimed"] = ti.sim_time
@@ -65,6 +72,7 @@ def _run_with_a_claim_over_the_lift(tmp_path, release_when):
         report = ep.run()
     finally:
         ep.close()
+    segments = [seg for _, seg in committed]
     return report, state.get("claimed"), state.get("released"), segments, scene.arms["ur10_1"].kin
 
 
@@ -98,19 +106,7 @@ def test_an_object_held_in_place_is_lifted_out_before_the_move_to_the_bin(tmp_pa
 def test_the_move_to_the_bin_is_committed_behind_the_lift_before_the_lift_has_run(tmp_path):
     # pipelined picks: VacuumGrasp succeeds once lift and twist are committed, so the move to the bin is planned
     # from where they end and queued right behind them while the arm is still in the pack
-    tree = tmp_path / "t.yaml"
-    tree.write_text(TREE)
-    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=60.0))
-    ctrl = ep.world.robots["ur10_1"].controller
-    committed = []  # (sim time of the commit, segment)
-    orig_commit = ctrl.commit
-
-    def commit(start, traj, label=""):
-        seg = orig_commit(start, traj, label)
-        committed.append((ep.world.time, seg))
-        return seg
-
-    ctrl.commit = commit
+    ep, committed = _pick_one_episode(tmp_path)
     try:
         report = ep.run()
     finally:
