@@ -23,7 +23,7 @@ from bt_disasm.sim.urdf import JOINT_VMAX
 from .errors import BlockedError, ConflictError, MotionError
 from .ompl_planner import PlannerOptions, plan_joint_path
 from .scene import PlanningScene
-from .trajectory import Trajectory, time_parameterize
+from .trajectory import Trajectory, time_parameterize, time_parameterize_blended
 
 
 @dataclass
@@ -43,6 +43,8 @@ class MotionOptions:
     delay_step_s: float = 0.1
     max_delay_s: float = 30.0
     cartesian_step_m: float = 0.01
+    # time a plan with corners along a spline through them, not stopping at each (when the spline is free too)
+    blend_corners: bool = True
 
     @property
     def vmax(self) -> np.ndarray:
@@ -64,6 +66,7 @@ class PlanningStats:
     times_ms: list[float] = field(default_factory=list)
     delays_s: list[float] = field(default_factory=list)
     validity_checks: int = 0
+    blended: int = 0  # plans timed through their corners (time_parameterize_blended)
 
     def summary(self) -> dict:
         t = np.asarray(self.times_ms) if self.times_ms else np.zeros(1)
@@ -74,6 +77,7 @@ class PlanningStats:
             "p95_ms": float(np.percentile(t, 95)),
             "delayed_starts": int(sum(1 for d in self.delays_s if d > 0)),
             "total_delay_s": float(sum(self.delays_s)),
+            "blended": self.blended,
         }
 
 
@@ -225,7 +229,14 @@ class MotionService:
         if not res.ok:
             self.stats.failures += 1
             raise MotionError(f"{robot}: {label}: {res.message}")
-        return time_parameterize(res.path, self.opts.vmax, self.opts.amax, method="trapezoid")
+        traj = time_parameterize(res.path, self.opts.vmax, self.opts.amax, method="trapezoid")
+        if self.opts.blend_corners and len(res.path) > 2:
+            # a way round an obstacle has corners: through them without stopping, if the spline is free too
+            blended = time_parameterize_blended(res.path, self.opts.vmax, self.opts.amax, valid, arm.lower, arm.upper, popts.resolution_rad)
+            if blended is not None and blended.duration < traj.duration:
+                self.stats.blended += 1
+                return blended
+        return traj
 
     def cartesian(self, robot: str, poses: list[np.ndarray], ignore: frozenset[int], label: str, check_held: bool = True) -> Trajectory:
         """Straight-line tool motion through ``poses`` by IK interpolation (closest solution at each step)."""

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import bt_disasm.planning.trajectory as trajmod
-from bt_disasm.planning.trajectory import Trajectory, deviation_from_polyline, time_parameterize
+from bt_disasm.planning.trajectory import Trajectory, deviation_from_polyline, time_parameterize, time_parameterize_blended
 
 VMAX = np.array([2.09, 2.09, 3.14, 3.14, 3.14, 3.14])  # UR10-like
 AMAX = np.full(6, 2.5)
@@ -180,6 +180,45 @@ def test_planned_path_stays_valid_when_executed():
     q = tr.sample_many(np.linspace(0, tr.duration, 5000))
     assert not np.any(np.all(np.abs(q) < half, axis=1))
     assert deviation_from_polyline(q, res.path).max() < 1e-9
+
+
+@pytest.mark.parametrize("seed", [0, 1, 3])
+def test_blended_passes_the_corners_moving_within_the_limits(seed):
+    wp = random_path(seed, n=5)
+    tr = time_parameterize_blended(wp, VMAX, AMAX)
+    stop = time_parameterize(wp, VMAX, AMAX, method="trapezoid")
+    assert tr.segment_methods == ["toppra-spline"]
+    assert tr.duration < stop.duration  # no stop at the three corners
+    ts = dense(tr)
+    v, a = tr.sample_many(ts, derivative=1), tr.sample_many(ts, derivative=2)
+    assert np.max(np.abs(v) / VMAX) <= 1 + 1e-6
+    assert np.max(np.abs(a) / AMAX) <= 1 + 1e-6  # also where TOPPRA switches acceleration (kept as sample times)
+    np.testing.assert_allclose(tr.sample_many(tr.waypoint_times), wp, atol=1e-9)  # through every waypoint
+    inner = tr.sample_many(tr.waypoint_times[1:-1], derivative=1)
+    assert np.all(np.linalg.norm(inner, axis=1) > 0.1)  # ... without stopping there
+    np.testing.assert_array_equal(tr.sample_velocity(0.0), np.zeros(6))
+    np.testing.assert_array_equal(tr.sample_velocity(tr.duration), np.zeros(6))
+    assert np.max(np.diff(tr.times)) <= 0.01 + 1e-12
+
+
+def test_blended_checks_the_spline_itself():
+    """The spline cuts the corners the planner checked: a state it reaches off the polyline must be tested."""
+    wp = np.array([[0.0, 0, 0, 0, 0, 0], [1.0, 0, 0, 0, 0, 0], [1.0, 1.0, 0, 0, 0, 0]])
+    seen = []
+
+    def valid(q):
+        seen.append(q.copy())
+        return True
+
+    tr = time_parameterize_blended(wp, VMAX, AMAX, is_valid=valid, resolution=0.05)
+    assert tr is not None
+    steps = np.linalg.norm(np.diff(np.array(seen), axis=0), axis=1)
+    assert steps.max() <= 0.05 + 1e-9  # checked at the planner's resolution
+    assert deviation_from_polyline(np.array(seen), wp).max() > 0.01  # off the checked corridor: hence the test
+    # only the checked corridor is free: no blended timing (the caller keeps the rest-to-rest one)
+    assert time_parameterize_blended(wp, VMAX, AMAX, is_valid=lambda q: deviation_from_polyline(q[None], wp)[0] < 0.01) is None
+    assert time_parameterize_blended(wp, VMAX, AMAX, upper=np.full(6, 1.0 - 1e-3)) is None  # overshoot past bounds
+    assert time_parameterize_blended(wp[:2], VMAX, AMAX) is None  # no corner to blend
 
 
 @pytest.mark.parametrize("method,budget_ms", [("trapezoid", 5.0), ("toppra", 50.0)])
