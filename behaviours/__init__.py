@@ -10,12 +10,12 @@ from .base import DisasmBehaviour
 from .drop import Drop
 from .perceive import Perceive
 from .plan_move import PlanMove
-from .rank_targets import RankTargets, TargetKnown
+from .rank_targets import AwaitLook, RankTargets, TargetKnown
 from .reserve_zone import ReserveZone
 from .utility import ClearOfPack, Holding, ReleaseReservations, WaitSim, WorkRemains
 from .vacuum_grasp import VacuumGrasp
 
-BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown, ClearOfPack)
+BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown, AwaitLook, ClearOfPack)
 
 
 def registry() -> dict[str, type]:

@@ -126,3 +126,48 @@ class TargetKnown(RankTargets):
         cands = self.candidates(blocked_count=self.get_input("blocked_count"))
         self.feedback_message = f"next: {cands[0].label}" if cands else "nothing known"
         return py_trees.common.Status.SUCCESS if cands else py_trees.common.Status.FAILURE
+
+
+LOOK_SLACK_S = 0.6  # a robot resting at home looks again every half second (the wait in its tree)
+
+
+class AwaitLook(TargetKnown):
+    """After a drop with nothing known to take: wait where it is (RUNNING) for another robot's look from home
+    instead of going home to look itself, when that look comes sooner than this robot could get home; SUCCESS as
+    soon as a target may be taken, FAILURE (go home after all) when no such look comes or it brought nothing.
+
+    Why: what a robot uncovers (the cell under the one it lifted) must be seen afresh before anyone picks it,
+    and every robot's home view serves all of them. With a stack or two per robot that meant a trip home every
+    second pick; at velocity scaling 0.1 a trip home costs some 10 s, and in a three-robot cell a third of all
+    motion went into them. The others go home anyway; their look serves this robot too."""
+
+    def initialise(self) -> None:
+        sv, robot = self.sv, self.robot
+        self._until = -1.0
+        if not self.get_input("enabled"):
+            return
+        trip = sv.motion.direct_duration(robot, np.asarray(sv.cell.robot(robot).home_q, dtype=float))
+        if trip is None:
+            return
+        now = self.now
+        looks = []
+        for o in sv.cell.robots:
+            if o.name == robot:
+                continue
+            ctrl = sv.world.robots[o.name].controller
+            if np.allclose(ctrl.final_q, o.home_q, atol=1e-6):  # at home or on its way there: it looks on arrival
+                looks.append(max(now, ctrl.busy_until))
+        if looks and min(looks) - now < trip:
+            self._until = min(looks) + LOOK_SLACK_S
+
+    def update(self) -> py_trees.common.Status:
+        if not self.get_input("enabled"):
+            return py_trees.common.Status.FAILURE
+        if self.candidates():
+            self.feedback_message = "a look brought a target"
+            return py_trees.common.Status.SUCCESS
+        if self.now >= self._until:
+            self.feedback_message = "no look from another robot comes sooner than the way home"
+            return py_trees.common.Status.FAILURE
+        self.feedback_message = f"waiting for another robot's look until t={self._until:.2f}"
+        return py_trees.common.Status.RUNNING

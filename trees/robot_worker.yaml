@@ -1,8 +1,9 @@
 # One robot's work loop (instantiated once per robot by PerRobot, in the robot's blackboard namespace).
 # Each cycle: look (the paper refreshes vision before every move), pick the best target, claim it, move
 # above it, grasp it, carry it to its bin, drop it, then go straight on to a target it already knows
-# (straight_on) or go home to look again. A robot still holding something (its move to
-# the bin failed) picks nothing new: it keeps trying to put the object away first. If no target can be taken, give back any
+# (straight_on), wait for another robot's look from home if that comes sooner than its own way home, or go home to look
+# again. A robot still holding something (its move to the bin failed) picks nothing new: it keeps trying to put the object
+# away first. If no target can be taken, give back any
 # claim (putting away anything still held), go home, and wait while work remains (another robot may
 # uncover more); stop when none is left. A robot with free hands whose known work is only blocked by the others
 # waits where it is instead of going home, unless that is over the pack (where it would block them in turn).
@@ -48,6 +49,7 @@ trees:
                                 memory: true
                                 children:
                                   - TargetKnown: {name: straight_on, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}"}
+                                  - AwaitLook: {name: others_look, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}"}
                                   - PlanMove: {name: to_home, robot: "{robot}", goal: home}
                       - Sequence:
                           name: recover_or_wait

@@ -46,3 +46,44 @@ def test_hold_offs_expire_and_are_dropped():
         assert sv.blocked == {("ur10_1", 3): 1.5} and sv.unreachable == {("ur10_1", 2): 3.0}
     finally:
         ep.close()
+
+
+AWAIT_TREE = """
+trees:
+  Main:
+    Sequence:
+      name: check
+      memory: true
+      children:
+        - Perceive: {name: look, robot: ur10_1}
+        - RankTargets: {name: rank, robot: ur10_1, target: "{target}"}
+        - ReserveZone: {name: claim, robot: ur10_1, target: "{target}"}
+        - PlanMove: {name: to_pregrasp, robot: ur10_1, goal: pregrasp, target: "{target}"}
+        - Inverter:
+            name: nothing_brought
+            child:
+              AwaitLook: {name: others_look, robot: ur10_1}
+"""
+
+
+def _await_look_wait(tmp_path, cell: str) -> float:
+    """Sim time AwaitLook spent before giving up, for ur10_1 above its (claimed, so not takeable) cover."""
+    tree = tmp_path / "t.yaml"
+    tree.write_text(AWAIT_TREE)
+    ep = Episode(RunOptions(tree=str(tree), cell=cell, perception="oracle", seed=0, time_limit_s=30.0))
+    try:
+        report = ep.run()
+        assert report["status"] == "SUCCESS", report["events"][-5:]
+        return ep.world.time - ep.world.robots["ur10_1"].controller.busy_until
+    finally:
+        ep.close()
+
+
+def test_await_look_waits_for_a_robot_at_home_not_for_none(tmp_path):
+    # ur10_2 rests at home (it has no tree here): its look comes at once, far sooner than ur10_1 could get home,
+    # so ur10_1 waits for it where it is (LOOK_SLACK_S) before giving up, since that look brings nothing new
+    from bt_disasm.behaviours.rank_targets import LOOK_SLACK_S
+
+    waited = _await_look_wait(tmp_path, "ur10_x2")
+    assert LOOK_SLACK_S - 0.05 <= waited <= LOOK_SLACK_S + 0.1
+    assert _await_look_wait(tmp_path, "ur10_x1") < 0.05  # alone in the cell: no look to wait for, go home
