@@ -33,8 +33,9 @@ Blended: through the corners without stopping
 (``toppra.SplineInterpolator``, parameterised by chord length), timed by TOPPRA under the same limits, then
 checked state by state (at most ``resolution`` apart, joint bounds included) by the caller's validity test. When
 the spline leaves the free space (or the limits or TOPPRA fail) it returns None and the caller keeps the
-rest-to-rest timing. Plans around another robot have several corners; stopping at each made such a move up to
-40 % slower than the same path blended.
+rest-to-rest timing. Plans around another robot have several corners; in a three-robot run at full speed a
+six-waypoint way round took 6.3 s stopping at each and 4.6 s blended. Under low velocity limits (scaling 0.1)
+against the same acceleration, a stop costs next to nothing and the longer spline is rarely faster.
 """
 from __future__ import annotations
 
