@@ -144,26 +144,35 @@ class AwaitLook(TargetKnown):
     def initialise(self) -> None:
         sv, robot = self.sv, self.robot
         self._until = -1.0
+        self._known: tuple | None = None  # (model version, recheck time, whether a target may be taken)
         if not self.get_input("enabled"):
             return
-        trip = sv.motion.direct_duration(robot, np.asarray(sv.cell.robot(robot).home_q, dtype=float))
-        if trip is None:
-            return
         now = self.now
-        looks = []
-        for o in sv.cell.robots:
-            if o.name == robot:
-                continue
-            ctrl = sv.world.robots[o.name].controller
-            if np.allclose(ctrl.final_q, o.home_q, atol=1e-6):  # at home or on its way there: it looks on arrival
-                looks.append(max(now, ctrl.busy_until))
-        if looks and min(looks) - now < trip:
+        looks = [
+            max(now, sv.world.robots[o.name].controller.busy_until)
+            for o in sv.cell.robots
+            # at home or on its way there: it looks on arrival
+            if o.name != robot and np.allclose(sv.world.robots[o.name].controller.final_q, o.home_q, atol=1e-6)
+        ]
+        if not looks:
+            return
+        trip = sv.motion.direct_duration(robot, np.asarray(sv.cell.robot(robot).home_q, dtype=float))
+        if trip is not None and min(looks) - now < trip:
             self._until = min(looks) + LOOK_SLACK_S
+
+    def _target_known(self) -> bool:
+        """``candidates()`` is non-empty, recomputed only when it can have changed (ticked every step while
+        waiting): the world model changed (a look, a claim, a grasp) or one of this robot's hold-offs ran out."""
+        sv, now = self.sv, self.now
+        if self._known is None or self._known[0] != sv.model.version or now >= self._known[1]:
+            holds = [t for (r, _), t in (*sv.blocked.items(), *sv.unreachable.items()) if r == self.robot and t > now]
+            self._known = (sv.model.version, min(holds, default=math.inf), bool(self.candidates()))
+        return self._known[2]
 
     def update(self) -> py_trees.common.Status:
         if not self.get_input("enabled"):
             return py_trees.common.Status.FAILURE
-        if self.candidates():
+        if self._target_known():
             self.feedback_message = "a look brought a target"
             return py_trees.common.Status.SUCCESS
         if self.now >= self._until:
