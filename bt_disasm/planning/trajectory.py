@@ -219,6 +219,7 @@ def _toppra():
         import toppra
         import toppra.algorithm
         import toppra.constraint
+        import toppra.interpolator
         from toppra.interpolator import AbstractGeometricPath
 
         class _LinearPath(AbstractGeometricPath):
@@ -394,8 +395,6 @@ def time_parameterize_blended(
     chord = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(wp, axis=0), axis=1))])
     s_wp = chord / chord[-1]
     toppra = _toppra()[0]
-    import toppra.interpolator
-
     path = toppra.interpolator.SplineInterpolator(s_wp, wp, bc_type="clamped")
     # the geometric check first (it needs no timing): dense enough that neighbours are within ``resolution``
     n = max(2, int(math.ceil(4 * chord[-1] / resolution)))
