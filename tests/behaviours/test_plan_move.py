@@ -30,12 +30,10 @@ trees:
 """
 
 
-def _pick_one_episode(tmp_path) -> tuple[Episode, list]:
+def _pick_one_episode(tree_episode) -> tuple[Episode, list]:
     """ur10_1 picks one object with TREE; the list fills with (sim time of the commit, segment) for each of
     ur10_1's commitments."""
-    tree = tmp_path / "t.yaml"
-    tree.write_text(TREE)
-    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=60.0))
+    ep = tree_episode(TREE, time_limit_s=60.0)
     ctrl = ep.world.robots["ur10_1"].controller
     committed: list = []
     orig_commit = ctrl.commit
@@ -49,11 +47,11 @@ def _pick_one_episode(tmp_path) -> tuple[Episode, list]:
     return ep, committed
 
 
-def _run_with_a_claim_over_the_lift(tmp_path, release_when):
+def _run_with_a_claim_over_the_lift(tree_episode, release_when):
     """ur10_2 (idle at home) claims a column over ur10_1's target while ur10_1 descends onto it; the claim is
     given back when ``release_when(ep, t_claim)`` says so (the move to the bin is retried until then).
     Returns the report, the claim and release times, ur10_1's committed segments and its kinematics."""
-    ep, committed = _pick_one_episode(tmp_path)
+    ep, committed = _pick_one_episode(tree_episode)
     state: dict = {}
     scene = ep.services.motion.scene
 
@@ -76,8 +74,8 @@ def _run_with_a_claim_over_the_lift(tmp_path, release_when):
     return report, state.get("claimed"), state.get("released"), segments, scene.arms["ur10_1"].kin
 
 
-def test_a_lift_under_another_robots_claim_waits_for_it_then_lifts(tmp_path):
-    report, t_claim, t_release, segments, _ = _run_with_a_claim_over_the_lift(tmp_path, lambda ep, t0: ep.world.time >= t0 + 4.0)
+def test_a_lift_under_another_robots_claim_waits_for_it_then_lifts(tree_episode):
+    report, t_claim, t_release, segments, _ = _run_with_a_claim_over_the_lift(tree_episode, lambda ep, t0: ep.world.time >= t0 + 4.0)
     assert t_claim is not None and t_release is not None
     assert report["status"] == "SUCCESS", report["events"][-5:]
     assert report["removed"] == 1 and report["collisions"] == 0
@@ -86,10 +84,10 @@ def test_a_lift_under_another_robots_claim_waits_for_it_then_lifts(tmp_path):
     assert "escape" not in [s.label for s in segments]
 
 
-def test_an_object_held_in_place_is_lifted_out_before_the_move_to_the_bin(tmp_path):
+def test_an_object_held_in_place_is_lifted_out_before_the_move_to_the_bin(tree_episode):
     # the claim stays until the grasp has given up waiting for it: the object is held, still in the pack
     report, t_claim, t_release, segments, kin = _run_with_a_claim_over_the_lift(
-        tmp_path, lambda ep, t0: any("grasp" in text and "lift" in text for _, lvl, text in ep.services.events if lvl == "WARN")
+        tree_episode, lambda ep, t0: any("grasp" in text and "lift" in text for _, lvl, text in ep.services.events if lvl == "WARN")
     )
     assert t_claim is not None and t_release is not None
     labels = [s.label for s in segments]
@@ -103,10 +101,10 @@ def test_an_object_held_in_place_is_lifted_out_before_the_move_to_the_bin(tmp_pa
     assert np.linalg.norm(b[:2] - a[:2]) < 0.005 and b[2] - a[2] > 0.05  # straight up and out
 
 
-def test_the_move_to_the_bin_is_committed_behind_the_lift_before_the_lift_has_run(tmp_path):
+def test_the_move_to_the_bin_is_committed_behind_the_lift_before_the_lift_has_run(tree_episode):
     # pipelined picks: VacuumGrasp succeeds once lift and twist are committed, so the move to the bin is planned
     # from where they end and queued right behind them while the arm is still in the pack
-    ep, committed = _pick_one_episode(tmp_path)
+    ep, committed = _pick_one_episode(tree_episode)
     try:
         report = ep.run()
     finally:

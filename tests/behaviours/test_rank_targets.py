@@ -66,11 +66,9 @@ trees:
 """
 
 
-def _await_look_wait(tmp_path, cell: str) -> float:
+def _await_look_wait(tree_episode, cell: str) -> float:
     """Sim time AwaitLook spent before giving up, for ur10_1 above its (claimed, so not takeable) cover."""
-    tree = tmp_path / "t.yaml"
-    tree.write_text(AWAIT_TREE)
-    ep = Episode(RunOptions(tree=str(tree), cell=cell, perception="oracle", seed=0, time_limit_s=30.0))
+    ep = tree_episode(AWAIT_TREE, cell)
     try:
         report = ep.run()
         assert report["status"] == "SUCCESS", report["events"][-5:]
@@ -79,11 +77,11 @@ def _await_look_wait(tmp_path, cell: str) -> float:
         ep.close()
 
 
-def test_await_look_waits_for_a_robot_at_home_not_for_none(tmp_path):
+def test_await_look_waits_for_a_robot_at_home_not_for_none(tree_episode):
     # ur10_2 rests at home (it has no tree here): its look comes at once, far sooner than ur10_1 could get home,
     # so ur10_1 waits for it where it is (LOOK_SLACK_S) before giving up, since that look brings nothing new
     from bt_disasm.behaviours.rank_targets import LOOK_SLACK_S
 
-    waited = _await_look_wait(tmp_path, "ur10_x2")
+    waited = _await_look_wait(tree_episode, "ur10_x2")
     assert LOOK_SLACK_S - 0.05 <= waited <= LOOK_SLACK_S + 0.1
-    assert _await_look_wait(tmp_path, "ur10_x1") < 0.05  # alone in the cell: no look to wait for, go home
+    assert _await_look_wait(tree_episode, "ur10_x1") < 0.05  # alone in the cell: no look to wait for, go home

@@ -1,7 +1,6 @@
 """ClearOfPack (the recovery branch's "may I wait here?"): clear at home, not at a pregrasp over the pack, where a
 robot waiting for blocked work would stand in the way of the robots it waits for."""
 
-from bt_disasm.executor import Episode, RunOptions
 
 TREE = """
 trees:
@@ -21,10 +20,8 @@ trees:
 """
 
 
-def test_clear_of_pack_at_home_but_not_above_a_target(tmp_path):
-    tree = tmp_path / "t.yaml"
-    tree.write_text(TREE)
-    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=30.0))
+def test_clear_of_pack_at_home_but_not_above_a_target(tree_episode):
+    ep = tree_episode(TREE)
     try:
         report = ep.run()
     finally:
