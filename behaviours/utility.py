@@ -92,8 +92,5 @@ class ClearOfPack(DisasmBehaviour):
         sv = self.sv
         q = sv.motion.start_q(self.robot)
         x, y, z = sv.motion.scene.arms[self.robot].kin.tool_pose(q)[:3, 3]
-        ox, oy, _ = sv.pack.origin
-        sx, sy, _ = sv.pack.tray.outer
-        m = self.get_input("margin_m")
-        over = abs(x - ox) <= sx / 2 + m and abs(y - oy) <= sy / 2 + m and z < sv.pack.tray_top_z + self.get_input("height_m")
+        over = sv.pack.over_tray(x, y, self.get_input("margin_m")) and z < sv.pack.tray_top_z + self.get_input("height_m")
         return py_trees.common.Status.FAILURE if over else py_trees.common.Status.SUCCESS

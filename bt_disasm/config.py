@@ -145,13 +145,44 @@ class PackConfig:
     tray: TrayConfig
     objects: tuple[ObjectSpec, ...]
     zones: tuple[ZoneConfig, ...] = field(default_factory=tuple)
+    yaw: float = 0.0  # radians: the whole pack (tray and objects) turned about the origin's vertical
 
     @property
     def tray_top_z(self) -> float:
         return self.origin[2] + self.tray.outer[2]
 
+    def to_world(self, x: float, y: float, z: float = 0.0) -> tuple[float, float, float]:
+        """A point of the pack frame in the world."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        ox, oy, oz = self.origin
+        return (ox + c * x - s * y, oy + s * x + c * y, oz + z)
+
+    def to_pack(self, x: float, y: float) -> tuple[float, float]:
+        """A world point's x, y in the pack frame."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        dx, dy = x - self.origin[0], y - self.origin[1]
+        return (c * dx + s * dy, -s * dx + c * dy)
+
     def world_xyz(self, obj: ObjectSpec) -> tuple[float, float, float]:
-        return tuple(o + x for o, x in zip(self.origin, obj.xyz))  # type: ignore[return-value]
+        return self.to_world(*obj.xyz)
+
+    def world_yaw(self, obj: ObjectSpec) -> float:
+        return self.yaw + obj.yaw
+
+    def over_tray(self, x: float, y: float, margin: float = 0.0) -> bool:
+        """Is the world point (x, y) over the tray's footprint grown by ``margin``?"""
+        px, py = self.to_pack(x, y)
+        return abs(px) <= self.tray.outer[0] / 2 + margin and abs(py) <= self.tray.outer[1] / 2 + margin
+
+    def tray_corners(self) -> list[tuple[float, float]]:
+        """The tray's four outer corners in world x, y."""
+        hx, hy = self.tray.outer[0] / 2, self.tray.outer[1] / 2
+        return [self.to_world(sx * hx, sy * hy)[:2] for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+
+    def tray_bounds(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """Axis-aligned world bounds (x, y) of the (possibly turned) tray."""
+        cs = self.tray_corners()
+        return (min(c[0] for c in cs), min(c[1] for c in cs)), (max(c[0] for c in cs), max(c[1] for c in cs))
 
     def zone(self, name: str) -> ZoneConfig:
         for z in self.zones:
@@ -270,10 +301,24 @@ def load_cell(value: str | Path) -> CellConfig:
     )
 
 
+GENERATED_PREFIX = "generated:"
+
+
 def load_pack(value: str | Path) -> PackConfig:
-    """Load a pack by path or shipped name (``nissan_env200``)."""
+    """Load a pack by path, shipped name (``nissan_env200``) or ``generated:SEED`` (made by the pack generator,
+    the same pack for the same seed)."""
+    if isinstance(value, str) and value.startswith(GENERATED_PREFIX):
+        from .packgen import generate_pack_data, parse_generated
+
+        seed = parse_generated(value)
+        return pack_from_data(generate_pack_data(seed), Path(value))
     path = resolve_named(value, "packs")
-    r = _Reader(path, _load_yaml(path))
+    return pack_from_data(_load_yaml(path), path)
+
+
+def pack_from_data(data: Any, path: Path) -> PackConfig:
+    """A pack from its YAML mapping; ``path`` names it in errors."""
+    r = _Reader(path, data)
     classes = tuple(r.get("classes", list(DEFAULT_CLASSES), list))
     objects: list[ObjectSpec] = []
     seen: set[str] = set()
@@ -310,18 +355,25 @@ def load_pack(value: str | Path) -> PackConfig:
             if ref not in seen:
                 r.fail(f"object '{o.name}' refers to unknown object '{ref}'")
     tr = r.sub("tray", r.get("tray", kind=dict))
+    origin = r.vec("origin", 3, (0.0, 0.0, 0.0))
+    yaw = math.radians(float(r.get("yaw_deg", 0.0, (int, float))))
+    # zones are written in the pack frame; a turned pack gets the world-axis box around its turned zone
+    frame = PackConfig("", path, origin, classes, TrayConfig((1.0, 1.0, 1.0)), (), (), yaw)  # type: ignore[arg-type]
     zones = []
     for zname, zd in (r.get("zones", {}, dict) or {}).items():
         zr = r.sub(f"zones.{zname}", zd)
-        zones.append(ZoneConfig(str(zname), zr.vec("center", 3), zr.vec("size", 3)))  # type: ignore[arg-type]
+        (cx, cy, cz), (sx, sy, sz) = zr.vec("center", 3), zr.vec("size", 3)
+        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
+        zones.append(ZoneConfig(str(zname), frame.to_world(cx, cy, cz), (c * sx + s * sy, s * sx + c * sy, sz)))
     return PackConfig(
         name=r.get("name", path.stem, str),
         path=path,
-        origin=r.vec("origin", 3, (0.0, 0.0, 0.0)),  # type: ignore[arg-type]
+        origin=origin,  # type: ignore[arg-type]
         classes=classes,
         tray=TrayConfig(outer=tr.vec("outer", 3), wall=float(tr.get("wall", 0.01)), floor=float(tr.get("floor", 0.01))),  # type: ignore[arg-type]
         objects=tuple(objects),
         zones=tuple(zones),
+        yaw=yaw,
     )
 
 

@@ -86,9 +86,9 @@ class Episode:
 
         self.world = World(self.cell, self.pack, gui=opts.gui)
         w = self.world
-        ox, oy, oz = self.pack.origin
-        sx, sy, sz = self.pack.tray.outer
-        model = WorldModel((ox - sx / 2, oy - sy / 2, oz), (ox + sx / 2, oy + sy / 2, oz + sz + 0.03))
+        oz, sz = self.pack.origin[2], self.pack.tray.outer[2]
+        (x0, y0), (x1, y1) = self.pack.tray_bounds()
+        model = WorldModel((x0, y0, oz), (x1, y1, oz + sz + 0.03))
         scene = PlanningScene(
             w.fixtures,
             [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in self.cell.robots],

@@ -38,6 +38,16 @@ class Box:
     center: tuple[float, float, float]
     size: tuple[float, float, float]
     color: tuple[float, float, float, float] = FIXTURE_COLOR
+    yaw: float = 0.0  # about the vertical (a turned pack's tray)
+
+    @property
+    def quaternion_xyzw(self) -> tuple[float, float, float, float]:
+        return yaw_quaternion(self.yaw)
+
+
+def yaw_quaternion(yaw: float) -> tuple[float, float, float, float]:
+    """xyzw quaternion of a turn about the vertical."""
+    return (0.0, 0.0, float(np.sin(yaw / 2)), float(np.cos(yaw / 2)))
 
 
 def fixture_boxes(cell: CellConfig, pack: PackConfig) -> list[Box]:
@@ -45,11 +55,11 @@ def fixture_boxes(cell: CellConfig, pack: PackConfig) -> list[Box]:
     boxes: list[Box] = []
     tx, ty, tz = cell.table_size
     boxes.append(Box("table", (0.0, 0.0, -tz / 2), (tx, ty, tz), TABLE_COLOR))
-    ox, oy, oz = pack.origin
     sx, sy, sz = pack.tray.outer
     w, f = pack.tray.wall, pack.tray.floor
-    boxes.append(Box("tray_floor", (ox, oy, oz + f / 2), (sx, sy, f)))
-    boxes += _walls("tray", (ox, oy), (sx - 2 * w, sy - 2 * w), oz, sz, w, FIXTURE_COLOR)
+    tray = [Box("tray_floor", (0.0, 0.0, f / 2), (sx, sy, f))] + _walls("tray", (0.0, 0.0), (sx - 2 * w, sy - 2 * w), 0.0, sz, w, FIXTURE_COLOR)
+    for b in tray:  # built in the pack frame, placed (and turned) with the pack
+        boxes.append(Box(b.name, pack.to_world(*b.center), b.size, b.color, pack.yaw))
     for b in cell.bins:
         bx, by = b.center
         ix, iy, h = b.size
@@ -79,16 +89,20 @@ def create_static_boxes(client: int, boxes: list[Box]) -> int:
         vis.append(p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=b.color, physicsClientId=client))
         pos.append(b.center)
     n = len(boxes)
+    # links are placed in the base's frame: undo the base's own turn
+    c0, s0 = np.cos(boxes[0].yaw), np.sin(boxes[0].yaw)
+    rel = [np.subtract(x, pos[0]) for x in pos[1:]]
     return p.createMultiBody(
         baseMass=0,
         baseCollisionShapeIndex=col[0],
         baseVisualShapeIndex=vis[0],
         basePosition=pos[0],
+        baseOrientation=list(boxes[0].quaternion_xyzw),
         linkMasses=[0] * (n - 1),
         linkCollisionShapeIndices=col[1:],
         linkVisualShapeIndices=vis[1:],
-        linkPositions=[np.subtract(x, pos[0]).tolist() for x in pos[1:]],
-        linkOrientations=[[0, 0, 0, 1]] * (n - 1),
+        linkPositions=[[c0 * d[0] + s0 * d[1], -s0 * d[0] + c0 * d[1], d[2]] for d in rel],
+        linkOrientations=[list(yaw_quaternion(b.yaw - boxes[0].yaw)) for b in boxes[1:]],
         linkInertialFramePositions=[[0, 0, 0]] * (n - 1),
         linkInertialFrameOrientations=[[0, 0, 0, 1]] * (n - 1),
         linkParentIndices=[0] * (n - 1),
@@ -98,7 +112,7 @@ def create_static_boxes(client: int, boxes: list[Box]) -> int:
     )
 
 
-def create_object_body(client: int, spec: ObjectSpec, xyz, mass: float | None = None) -> int:
+def create_object_body(client: int, spec: ObjectSpec, xyz, mass: float | None = None, yaw: float | None = None) -> int:
     if spec.shape == "box":
         half = [s / 2 for s in spec.size]
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
@@ -107,7 +121,7 @@ def create_object_body(client: int, spec: ObjectSpec, xyz, mass: float | None = 
         r, h = spec.size
         col = p.createCollisionShape(p.GEOM_CYLINDER, radius=r, height=h, physicsClientId=client)
         vis = p.createVisualShape(p.GEOM_CYLINDER, radius=r, length=h, rgbaColor=spec.color, physicsClientId=client)
-    q = quat_from_matrix(rot_z(spec.yaw))
+    q = quat_from_matrix(rot_z(spec.yaw if yaw is None else yaw))
     return p.createMultiBody(
         baseMass=spec.mass if mass is None else mass,
         baseCollisionShapeIndex=col,
@@ -189,7 +203,7 @@ class World:
             self.robots[rc.name] = robot
         self.objects: dict[str, SimObject] = {}
         for spec in pack.objects:
-            body = create_object_body(c, spec, pack.world_xyz(spec), mass=0.0)
+            body = create_object_body(c, spec, pack.world_xyz(spec), mass=0.0, yaw=pack.world_yaw(spec))
             p.changeDynamics(body, -1, lateralFriction=0.9, physicsClientId=c)
             self.objects[spec.name] = SimObject(spec, body)
         self.body_to_object = {o.body: n for n, o in self.objects.items()}

@@ -48,7 +48,7 @@ class EpisodeRecorder:
                 if shapes:
                     self.rec.log_static_geometry(f"world/robots/{name}/{link}", [_shape_geometry(s) for s in shapes])
         for b in w.fixtures:
-            self.rec.log_static_geometry(f"world/cell/{b.name}", [Geometry("box", b.size, b.center, color=_rgb(b.color))])
+            self.rec.log_static_geometry(f"world/cell/{b.name}", [Geometry("box", b.size, b.center, quaternion_xyzw=b.quaternion_xyzw, color=_rgb(b.color))])
         for name, o in w.objects.items():
             s = o.spec
             kind = "box" if s.shape == "box" else "cylinder"

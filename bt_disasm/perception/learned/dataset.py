@@ -200,7 +200,8 @@ class SceneGenerator:
             if n in removed:
                 p.resetBasePositionAndOrientation(body, FAR_AWAY, [0, 0, 0, 1], physicsClientId=c)
                 continue
-            yaw = s.yaw + math.radians(rng.normal(0, o.yaw_jitter_deg)) if s.shape == "box" and not s.covers == ("*",) else s.yaw
+            yaw0 = self.pack.world_yaw(s)
+            yaw = yaw0 + math.radians(rng.normal(0, o.yaw_jitter_deg)) if s.shape == "box" and not s.covers == ("*",) else yaw0
             q = quat_from_matrix(rot_z(yaw))
             p.resetBasePositionAndOrientation(body, (self.home_xyz[n] + jit[n]).tolist(), q.tolist(), physicsClientId=c)
 
@@ -290,9 +291,8 @@ class SceneGenerator:
             p.resetBasePositionAndOrientation(w.objects[obj].body, centre.tolist(), tq.tolist(), physicsClientId=self.client)
 
     def _over_pack(self, rng: np.random.Generator, robot, q_default: np.ndarray) -> np.ndarray:
-        ox, oy, oz = self.pack.origin
         sx, sy, _ = self.pack.tray.outer
-        target = np.array([ox + rng.uniform(-sx / 2, sx / 2), oy + rng.uniform(-sy / 2, sy / 2), oz + rng.uniform(0.12, 0.45)])
+        target = np.array(self.pack.to_world(rng.uniform(-sx / 2, sx / 2), rng.uniform(-sy / 2, sy / 2), rng.uniform(0.12, 0.45)))
         T = pose_matrix(target, tool_down_rotation(rng.uniform(-math.pi, math.pi)))
         lim = np.full(6, 2 * math.pi)
         sols = robot.kin.ik_tool_candidates(T, robot.home_q, -lim, lim)

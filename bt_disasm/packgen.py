@@ -1,0 +1,430 @@
+"""Pack generator: a seed gives a battery pack of the shipped pack's kind, different in every way that matters to
+the robots (tray size, where and how turned it stands, how many stacks, modules, cables, screws and plates).
+
+Why: every figure measured on one pack is a figure about that pack. A rule that holds over many generated
+packs is a rule; one that holds on the shipped pack is a tuning. The generator checks what a pack file must
+satisfy (nothing overlaps, covers and holds are acyclic, the tray clears every shipped cell's bins and bases,
+every object lies within 85 % of the reach of a robot that has a bin for its class, in every shipped cell)
+and draws again until a draw passes: ``generated:S`` is the same pack for the same S on any machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+GENERATOR_VERSION = 1
+REACH_FRACTION = 0.85
+SHOULDER_Z_M = 0.1273
+BASE_RADIUS_M = 0.12  # a UR10 base with its cable outlet, plus a little
+WALL_MARGIN_M = 0.02  # free floor between a wall and what stands near it (the cup and tool come down there)
+BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm thick)
+GAP_M = 0.015  # free floor between two things standing on the tray floor
+CELL_PITCH_M = 0.010  # leaf cells of a stack: 9.5 mm thick, 0.5 mm apart
+MAX_DRAWS = 2000
+
+COLORS = {
+    "battery_top": [0.25, 0.55, 0.85, 1],
+    "screw": [0.8, 0.8, 0.2, 1],
+    "cable": [0.85, 0.25, 0.2, 1],
+    "plate": [0.5, 0.35, 0.65, 1],
+    "battery_module": [0.3, 0.3, 0.3, 1],
+    "leaf_cell": [0.55, 0.55, 0.6, 1],
+}
+
+
+@dataclass(frozen=True)
+class Ranges:
+    """What a seed may vary (the issue's ranges; distances in metres, angles in degrees)."""
+
+    tray_x: tuple[float, float] = (0.50, 0.75)
+    tray_y: tuple[float, float] = (0.36, 0.52)
+    tray_height: float = 0.12
+    offset_max_m: float = 0.06
+    yaw_max_deg: float = 15.0
+    stacks: tuple[int, int] = (2, 8)
+    cells_per_stack: tuple[int, int] = (1, 5)
+    cell_x: tuple[float, float] = (0.12, 0.18)
+    cell_y: tuple[float, float] = (0.12, 0.20)
+    modules: tuple[int, int] = (0, 2)
+    cables_per_module: tuple[int, int] = (0, 4)
+    screws_per_cable: tuple[int, int] = (1, 3)
+    plates: tuple[int, int] = (0, 3)
+    object_yaw_jitter_deg: float = 3.0
+
+
+class PackGenerationError(RuntimeError):
+    """No draw passed the checks (the ranges cannot fit the cells)."""
+
+
+def parse_generated(value: str) -> int:
+    """``generated:S`` -> S."""
+    tail = value.split(":", 1)[1]
+    try:
+        return int(tail)
+    except ValueError:
+        raise ValueError(f"'{value}': a generated pack is named generated:SEED with an integer SEED") from None
+
+
+def parse_pack_list(value: str) -> list[str]:
+    """``generated:100-149`` (a range), ``generated:3`` or a comma-separated list of pack names/paths."""
+    out: list[str] = []
+    for part in (p.strip() for p in value.split(",") if p.strip()):
+        if part.startswith("generated:") and "-" in part.split(":", 1)[1]:
+            a, b = part.split(":", 1)[1].split("-", 1)
+            try:
+                lo, hi = int(a), int(b)
+            except ValueError:
+                raise ValueError(f"'{part}': a range of generated packs is generated:A-B with integers A <= B") from None
+            if hi < lo:
+                raise ValueError(f"'{part}': the range is empty (A > B)")
+            out += [f"generated:{s}" for s in range(lo, hi + 1)]
+        else:
+            if part.startswith("generated:"):
+                parse_generated(part)
+            out.append(part)
+    if not out:
+        raise ValueError("no pack named")
+    return out
+
+
+# ------------------------------------------------------------------------------------------------ geometry
+
+
+def _rect(cx: float, cy: float, sx: float, sy: float, yaw: float) -> np.ndarray:
+    c, s = math.cos(yaw), math.sin(yaw)
+    half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
+    return half @ np.array([[c, -s], [s, c]]).T + np.array([cx, cy])
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Do two convex polygons overlap (separating axis test)?"""
+    for poly in (a, b):
+        for i in range(len(poly)):
+            edge = poly[(i + 1) % len(poly)] - poly[i]
+            axis = np.array([-edge[1], edge[0]])
+            pa, pb = a @ axis, b @ axis
+            if pa.max() <= pb.min() or pb.max() <= pa.min():
+                return False
+    return True
+
+
+def _inside(poly: np.ndarray, half_x: float, half_y: float) -> bool:
+    return bool(np.all(np.abs(poly[:, 0]) <= half_x) and np.all(np.abs(poly[:, 1]) <= half_y))
+
+
+# ------------------------------------------------------------------------------------------------ drawing
+
+
+def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | None:
+    """One candidate pack (pack frame), or None when its parts do not fit the tray."""
+    sx, sy = rng.uniform(*r.tray_x), rng.uniform(*r.tray_y)
+    h = r.tray_height
+    wall, floor = 0.01, 0.01
+    ix, iy = sx / 2 - wall - WALL_MARGIN_M, sy / 2 - wall - WALL_MARGIN_M  # usable half extents
+    jitter = lambda: math.radians(rng.uniform(-r.object_yaw_jitter_deg, r.object_yaw_jitter_deg))  # noqa: E731
+    placed: list[np.ndarray] = []  # floor footprints, grown by half the gap
+
+    def place(fx: float, fy: float, tries: int = 200) -> tuple[float, float, float] | None:
+        for _ in range(tries):
+            yaw = jitter()
+            cx, cy = rng.uniform(-ix, ix), rng.uniform(-iy, iy)
+            poly = _rect(cx, cy, fx + GAP_M, fy + GAP_M, yaw)
+            if _inside(_rect(cx, cy, fx, fy, yaw), ix, iy) and not any(_overlap(poly, q) for q in placed):
+                placed.append(poly)
+                return cx, cy, yaw
+        return None
+
+    objects: list[dict[str, Any]] = []
+
+    def obj(name, cls, size, xyz, yaw=0.0, shape="box", mass=0.2, **extra) -> dict[str, Any]:
+        d = {"name": name, "class": cls}
+        if shape != "box":
+            d["shape"] = shape
+        d.update(size=[round(float(v), 4) for v in size], xyz=[round(float(v), 4) for v in xyz])
+        if abs(yaw) > 1e-9:
+            d["yaw_deg"] = round(math.degrees(yaw), 2)
+        d.update(mass=mass, color=COLORS[cls], **extra)
+        objects.append(d)
+        return d
+
+    cover = obj("Battery_Top", "battery_top", [sx, sy, 0.01], [0.0, 0.0, h + 0.005], mass=1.5, covers=["*"])
+    del cover
+    # modules first (the biggest), then the leaf-cell stacks around them
+    n_mod = int(rng.integers(r.modules[0], r.modules[1] + 1))
+    screw_n = cable_n = 0
+    for m in range(n_mod):
+        # a module lies with its long side across the tray's long side (as in the shipped pack), leaving
+        # room for leaf-cell stacks beside it; sized to the tray so that room remains
+        lx, ly = (0.14, max(0.15, min(0.24, 0.32 * sx))), (0.18, min(0.40, 0.80 * sy))
+        mx, my, mh = rng.uniform(*lx), rng.uniform(*ly), rng.uniform(0.03, 0.05)
+        at = place(mx, my)
+        if at is None:
+            break  # no room for another module: what there is stays
+        cx, cy, yaw = at
+        name = f"Battery_Module_{m + 1}" if n_mod > 1 else "Battery_Module"
+        obj(name, "battery_module", [mx, my, mh], [cx, cy, floor + mh / 2], yaw, mass=1.0)
+        top = floor + mh
+        n_cab = int(rng.integers(r.cables_per_module[0], r.cables_per_module[1] + 1))
+        # cables lie across the module's long side, side by side along it
+        long_x = mx >= my
+        length_max, across = (my if long_x else mx), (mx if long_x else my)
+        slots = np.linspace(-across / 2, across / 2, n_cab + 2)[1:-1] if n_cab else []
+        pitch = across / (n_cab + 1) if n_cab else 0.0
+        for k, off in enumerate(slots):
+            width = min(rng.uniform(0.025, 0.035), 0.8 * pitch)
+            length = rng.uniform(0.6, 0.95) * length_max
+            if width < 0.02:
+                return None
+            cable_n += 1
+            cname = f"Cable_{cable_n}"
+            local = (off, 0.0) if long_x else (0.0, off)
+            c, s = math.cos(yaw), math.sin(yaw)
+            px, py = cx + c * local[0] - s * local[1], cy + s * local[0] + c * local[1]
+            cyaw = yaw + (math.pi / 2 if long_x else 0.0)  # the cable's x runs along its length
+            obj(cname, "cable", [length, width, 0.008], [px, py, top + 0.004], cyaw, mass=0.05, covers=[name])
+            n_scr = int(rng.integers(r.screws_per_cable[0], r.screws_per_cable[1] + 1))
+            along = np.linspace(-length / 2, length / 2, n_scr + 2)[1:-1] if n_scr > 1 else [rng.uniform(-0.3, 0.3) * length / 2]
+            for a in along:
+                screw_n += 1
+                ax, ay = px + math.cos(cyaw) * a, py + math.sin(cyaw) * a
+                obj(f"Screw_{screw_n}", "screw", [0.009, 0.012], [ax, ay, top + 0.008 + 0.006], shape="cylinder", mass=0.02, holds=[cname])
+    n_st = int(rng.integers(r.stacks[0], r.stacks[1] + 1))
+    cx_, cy_ = rng.uniform(*r.cell_x), rng.uniform(*r.cell_y)
+    stack_tops: list[tuple[str, float, float, float, float]] = []  # top cell name, x, y, yaw, top z
+    for k in range(n_st):
+        at = place(cx_, cy_)
+        if at is None:
+            if k < r.stacks[0]:
+                return None
+            break  # the tray is full: fewer stacks than drawn
+        x, y, yaw = at
+        n = int(rng.integers(r.cells_per_stack[0], r.cells_per_stack[1] + 1))
+        for level in range(1, n + 1):  # level 1 is the top one, as in the shipped pack
+            z = floor + 0.005 + CELL_PITCH_M * (n - level)
+            obj(f"Leaf_Cell_{k + 1}_{level}", "leaf_cell", [cx_, cy_, 0.0095], [x, y, z], yaw, mass=0.3)
+        stack_tops.append((f"Leaf_Cell_{k + 1}_1", x, y, yaw, floor + 0.005 + CELL_PITCH_M * (n - 1) + 0.00475))
+    n_pl = min(int(rng.integers(r.plates[0], r.plates[1] + 1)), len(stack_tops))
+    for k, si in enumerate(rng.permutation(len(stack_tops))[:n_pl]):
+        top_name, x, y, yaw, top = stack_tops[int(si)]
+        px, py = rng.uniform(0.05, min(0.11, cx_ - 0.03)), rng.uniform(0.03, min(0.07, cy_ - 0.03))
+        obj(f"Plate_{k + 1}", "plate", [px, py, 0.005], [x, y, top + 0.0025 + 0.0005], yaw + jitter(), mass=0.05, covers=[top_name])
+    offset_r, offset_a = r.offset_max_m * math.sqrt(rng.random()), rng.uniform(0, 2 * math.pi)
+    return {
+        "name": f"generated_{seed}",
+        "generator": {"seed": seed, "version": GENERATOR_VERSION},
+        "origin": [round(offset_r * math.cos(offset_a), 4), round(offset_r * math.sin(offset_a), 4), 0.0],
+        "yaw_deg": round(rng.uniform(-r.yaw_max_deg, r.yaw_max_deg), 2),
+        "classes": ["battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell"],
+        "tray": {"outer": [round(sx, 4), round(sy, 4), h], "wall": wall, "floor": floor},
+        "zones": {"pack": {"center": [0.0, 0.0, 0.35], "size": [round(sx + 0.14, 3), round(sy + 0.16, 3), 0.70]}},
+        "objects": objects,
+    }
+
+
+# ------------------------------------------------------------------------------------------------ checks
+
+
+def check_pack(pack, cells) -> list[str]:
+    """Why ``pack`` (a PackConfig) is no good for ``cells`` (CellConfigs); empty when it is."""
+    problems: list[str] = []
+    specs = {o.name: o for o in pack.objects}
+    # covers and holds: known names, and no cycle (what must come off first never waits on itself)
+    after: dict[str, set[str]] = {n: set() for n in specs}  # object -> objects that must go before it
+    for o in pack.objects:
+        for c in o.covers:
+            for n in specs if c == "*" else [c]:
+                if n != o.name:
+                    after[n].add(o.name)
+        for held in o.holds:
+            after[held].add(o.name)
+    state: dict[str, int] = {}
+
+    def cyclic(n: str) -> bool:
+        state[n] = 1
+        for m in after[n]:
+            if state.get(m) == 1 or (m not in state and cyclic(m)):
+                return True
+        state[n] = 2
+        return False
+
+    if any(n not in state and cyclic(n) for n in specs):
+        problems.append("covers/holds form a cycle")
+    # objects standing on the same level must not overlap; everything inside the tray's inner walls
+    hx, hy = pack.tray.outer[0] / 2 - pack.tray.wall, pack.tray.outer[1] / 2 - pack.tray.wall
+    polys = {}
+    for o in pack.objects:
+        fx, fy = o.footprint
+        polys[o.name] = _rect(o.xyz[0], o.xyz[1], fx, fy, o.yaw)
+        if o.object_class != "battery_top" and not _inside(polys[o.name], hx, hy):
+            problems.append(f"{o.name} is not inside the tray")
+    for i, a in enumerate(pack.objects):
+        for b in pack.objects[i + 1 :]:
+            za = (a.xyz[2] - a.half_height, a.xyz[2] + a.half_height)
+            zb = (b.xyz[2] - b.half_height, b.xyz[2] + b.half_height)
+            # (sizes and positions are written to 0.1 mm: things that touch may seem to overlap by that much)
+            if za[0] < zb[1] - 2e-4 and zb[0] < za[1] - 2e-4 and _overlap(polys[a.name], polys[b.name]):
+                problems.append(f"{a.name} and {b.name} overlap")
+    tray = np.array(pack.tray_corners())
+    for cell in cells:
+        for b in cell.bins:
+            if _overlap(tray, _rect(b.center[0], b.center[1], b.size[0] + 0.02 + 2 * BIN_CLEARANCE_M, b.size[1] + 0.02 + 2 * BIN_CLEARANCE_M, 0.0)):
+                problems.append(f"the tray overlaps {cell.name}'s bin {b.name}")
+        for rb in cell.robots:
+            base = _rect(rb.base_xyz[0], rb.base_xyz[1], 2 * BASE_RADIUS_M, 2 * BASE_RADIUS_M, 0.0)
+            if _overlap(tray, base):
+                problems.append(f"the tray overlaps {cell.name}'s base of {rb.name}")
+        for o in pack.objects:
+            x, y, z = pack.world_xyz(o)
+            top = (x, y, z + o.half_height)
+            takers = [
+                rb.name
+                for rb in cell.robots
+                if cell.has_bin(rb.name, o.object_class)
+                and math.dist(top, (rb.base_xyz[0], rb.base_xyz[1], rb.base_xyz[2] + SHOULDER_Z_M)) <= REACH_FRACTION * 1.3
+            ]
+            if not takers:
+                problems.append(f"in {cell.name} no robot with a bin for {o.object_class} reaches {o.name}")
+    if not problems:  # the costlier check last: the arms at home clear of the tray and the cover
+        problems += _home_clearance(pack, cells)
+    return problems
+
+
+HOME_CLEARANCE_M = 0.02
+_CELL_CLIENTS: dict[str, tuple[int, list[tuple[str, int]]]] = {}  # cell name -> (client, robot bodies)
+
+
+def _home_clearance(pack, cells) -> list[str]:
+    """Arms resting at home must clear the tray and the cover (the shoulder's side offset reaches 0.25 m from
+    the base, at tray height): checked on the arms' own collision shapes."""
+    import pybullet as p
+
+    from .sim.world import Box, create_static_boxes, fixture_boxes, load_arm
+
+    out = []
+    for cell in cells:
+        if cell.name not in _CELL_CLIENTS:
+            c = p.connect(p.DIRECT)
+            bodies = []
+            for rb in cell.robots:
+                body, _ = load_arm(c, rb.base_xyz, rb.base_yaw)
+                for j, v in enumerate(rb.home_q):
+                    p.resetJointState(body, j, float(v), physicsClientId=c)
+                bodies.append((rb.name, body))
+            _CELL_CLIENTS[cell.name] = (c, bodies)
+        c, bodies = _CELL_CLIENTS[cell.name]
+        boxes = [b for b in fixture_boxes(cell, pack) if b.name.startswith("tray")]
+        for o in pack.objects:
+            if o.object_class == "battery_top" and o.shape == "box":
+                boxes.append(Box(o.name, pack.world_xyz(o), tuple(o.size), yaw=pack.world_yaw(o)))
+        tray = create_static_boxes(c, boxes)
+        for name, body in bodies:
+            if p.getClosestPoints(body, tray, HOME_CLEARANCE_M, physicsClientId=c):
+                out.append(f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover")
+        p.removeBody(tray, physicsClientId=c)
+    return out
+
+
+def shipped_cells():
+    from .config import load_cell
+    from .resources import asset_path
+
+    return [load_cell(p) for p in sorted(asset_path("cells").glob("*.yaml"))]
+
+
+def generate_pack_data(seed: int, ranges: Ranges = Ranges(), cells=None) -> dict[str, Any]:
+    """The pack file's mapping for ``seed``: the first draw of the seed's stream that passes ``check_pack``."""
+    from .config import pack_from_data
+
+    cells = shipped_cells() if cells is None else cells
+    rng = np.random.default_rng(np.random.SeedSequence([GENERATOR_VERSION, seed]))
+    last: list[str] = []
+    for _ in range(MAX_DRAWS):
+        data = _draw(rng, seed, ranges)
+        if data is None:
+            continue
+        last = check_pack(pack_from_data(data, Path(f"generated:{seed}")), cells)
+        if not last:
+            return data
+    raise PackGenerationError(f"generated:{seed}: no draw in {MAX_DRAWS} passed the checks (last: {'; '.join(last[:3])})")
+
+
+def pack_yaml(data: dict[str, Any]) -> str:
+    """The pack file text: a comment that says where it came from, then one object a line."""
+    seed = data["generator"]["seed"]
+    head = {k: v for k, v in data.items() if k != "objects"}
+    lines = [
+        f"# Generated by `bt-disasm pack generate --seed {seed}` (generator version {data['generator']['version']}).",
+        "# Pack frame: origin at the centre of the tray bottom, turned by yaw_deg about the vertical; xyz is each",
+        "# object's centre in the pack frame; sizes are full extents (box) or [radius, height] (cylinder).",
+        yaml.safe_dump(head, sort_keys=False, default_flow_style=None, width=200).rstrip(),
+        "objects:",
+    ]
+    for o in data["objects"]:
+        lines.append("  - " + yaml.safe_dump(o, sort_keys=False, default_flow_style=True, width=1000).strip())
+    return "\n".join(lines) + "\n"
+
+
+# ------------------------------------------------------------------------------------------------ CLI
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    err = Console(stderr=True)
+    try:
+        data = generate_pack_data(args.seed)
+    except PackGenerationError as e:
+        err.print(f"error: {e}", style="red", markup=False)
+        return 1
+    text = pack_yaml(data)
+    if args.out in (None, "-"):
+        print(text, end="")
+        return 0
+    out = Path(args.out)
+    if out.is_dir():
+        err.print(f"error: --out {out} is a folder; name the pack file (e.g. {out / f'generated_{args.seed}.yaml'})", style="red", markup=False)
+        return 2
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text)
+    n = len(data["objects"])
+    tray = data["tray"]["outer"]
+    err.print(f"wrote {out}: {n} objects, tray {tray[0]:.2f} x {tray[1]:.2f} m, yaw {data['yaw_deg']:+.1f} deg", markup=False)
+    return 0
+
+
+def _check(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from .config import ConfigError, load_pack
+
+    err = Console(stderr=True)
+    try:
+        pack = load_pack(args.pack)
+    except (ConfigError, FileNotFoundError, ValueError) as e:
+        err.print(str(e), style="red", markup=False)
+        return 2
+    problems = check_pack(pack, shipped_cells())
+    for p in problems:
+        err.print(f"{pack.path}: {p}", markup=False)
+    if not problems:
+        print(f"{pack.path}: fits every shipped cell ({len(pack.objects)} objects)")
+    return 1 if problems else 0
+
+
+def register(sub) -> None:
+    pk = sub.add_parser("pack", help="generate and check pack files")
+    psub = pk.add_subparsers(dest="pack_command", required=True)
+    g = psub.add_parser("generate", help="write a generated pack file (the same pack for the same seed)")
+    g.add_argument("--seed", type=int, required=True)
+    g.add_argument("--out", default=None, help="pack file to write (default: standard output)")
+    g.set_defaults(func=_generate)
+    c = psub.add_parser("check", help="check a pack against every shipped cell (overlaps, reach, bins, covers/holds)")
+    c.add_argument("pack", help="pack file, shipped name or generated:SEED")
+    c.set_defaults(func=_check)
