@@ -12,10 +12,13 @@ from .perceive import Perceive
 from .plan_move import PlanMove
 from .rank_targets import AwaitLook, RankTargets, TargetKnown
 from .reserve_zone import ReserveZone
-from .utility import ClearOfPack, Holding, ReleaseReservations, WaitSim, WorkRemains
+from .utility import AwaitRelease, ClearOfPack, Holding, ReleaseReservations, WaitSim, WorkRemains, YieldRequested
 from .vacuum_grasp import VacuumGrasp
 
-BEHAVIOURS = (Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown, AwaitLook, ClearOfPack)
+BEHAVIOURS = (
+    Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown, AwaitLook, ClearOfPack,
+    YieldRequested, AwaitRelease,
+)
 
 
 def registry() -> dict[str, type]:

@@ -1,8 +1,11 @@
-"""Common base of bt_disasm behaviours: py_trees ports plus the services handed over in ``setup``.
+"""Common base of bt_disasm behaviours: py_trees ports, the shared object list on the blackboard, and the
+services handed over in ``setup``.
 
 Why PortsMixin: py_trees' own typed ports carry the blackboard wiring that tree files declare
 (``target: "{target}"``), so remapping, namespaces per robot and constant values work exactly as in
-BehaviorTree.CPP without a second mechanism.
+BehaviorTree.CPP without a second mechanism. Why a blackboard client for ``/objects``: the shared object list
+is the one piece of state the design puts on the blackboard; each node declares whether it reads or writes
+it, so py_trees' blackboard tools (and the recording) show who does what to it.
 """
 
 from __future__ import annotations
@@ -12,18 +15,29 @@ from typing import Any
 import py_trees
 from py_trees.ports import PortInformation, PortsMixin
 
+from bt_disasm.coordination import CoordinationParams, Coordinator
 from bt_disasm.services import Services
+from bt_disasm.worldmodel import WorldModel
 
 ROBOT_PORT = PortInformation(data_type=str, required=True, description="robot this node acts for")
 TARGET_IN = PortInformation(data_type=int, required=True, description="world-model track id of the target")
+OBJECTS_KEY = "/objects"
 
 
 class DisasmBehaviour(PortsMixin, py_trees.behaviour.Behaviour):
-    """Abstract: subclasses declare INPUT_PORTS / OUTPUT_PORTS (that also registers them by class name)."""
+    """Abstract: subclasses declare INPUT_PORTS / OUTPUT_PORTS (that also registers them by class name) and
+    ``OBJECTS_ACCESS`` (None, "read" or "write": what they do to the shared object list)."""
+
+    OBJECTS_ACCESS: str | None = "read"
 
     def __init__(self, name: str, behaviour_class_name: str | None = None, **kwargs: Any):
         super().__init__(name=name, behaviour_class_name=behaviour_class_name, **kwargs)
         self.services: Services | None = None
+        self._objects_bb = None
+        if self.OBJECTS_ACCESS is not None:
+            access = py_trees.common.Access.WRITE if self.OBJECTS_ACCESS == "write" else py_trees.common.Access.READ
+            self._objects_bb = self.attach_blackboard_client(name=f"{name}.objects")
+            self._objects_bb.register_key(key=OBJECTS_KEY, access=access)
 
     def setup(self, **kwargs: Any) -> None:
         services = kwargs.get("services")
@@ -37,12 +51,34 @@ class DisasmBehaviour(PortsMixin, py_trees.behaviour.Behaviour):
         return self.services
 
     @property
+    def objects(self) -> WorldModel:
+        """The shared object list, read from the blackboard (``/objects``)."""
+        assert self._objects_bb is not None, f"{type(self).__name__} declares no access to {OBJECTS_KEY}"
+        return self._objects_bb.get(OBJECTS_KEY)
+
+    def objects_written(self) -> None:
+        """Tell the blackboard this node changed the object list (its activity stream shows the write)."""
+        self._objects_bb.set(OBJECTS_KEY, self.objects, overwrite=True)
+
+    @property
+    def coordinator(self) -> Coordinator:
+        return self.sv.coordinator
+
+    @property
+    def params(self) -> CoordinationParams:
+        return self.sv.coordinator.params
+
+    @property
     def robot(self) -> str:
         return self.get_input("robot")
 
     @property
     def now(self) -> float:
         return self.sv.world.time
+
+    def asked_to_yield(self) -> bool:
+        """Has the coordinator told this robot to get out of the others' way? (Nodes that wait poll this.)"""
+        return self.coordinator.yield_order(self.robot) is not None
 
     def fail(self, message: str) -> py_trees.common.Status:
         self.feedback_message = message

@@ -20,6 +20,7 @@ class Drop(DisasmBehaviour):
         "settle_s": PortInformation(data_type=float, required=False, default_value=0.4, description="wait after release"),
     }
     OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = "write"
 
     def initialise(self) -> None:
         self._until = None
@@ -32,14 +33,13 @@ class Drop(DisasmBehaviour):
         if name is None:
             return self.fail("nothing held")
         target = self.get_input("target")
-        sv.model.set_state(target, TrackState.REMOVED, robot)
+        self.objects.set_state(target, TrackState.REMOVED, robot)
+        self.objects_written()
         sv.world.objects[name].removed = True
         sv.motion.scene.detach(robot)
         sv.reservations.release_claims(robot, self.now)
         sv.reservations.release_zones(robot, self.now, at_home=False)
-        rec = sv.current.get(robot)
-        if rec is not None:
-            rec.t_drop = self.now
+        sv.removals.dropped(robot, self.now)
         sv.log("INFO", f"{robot} dropped {name}")
         self._until = self.now + self.get_input("settle_s")
         return py_trees.common.Status.RUNNING

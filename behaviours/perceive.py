@@ -15,6 +15,7 @@ class Perceive(DisasmBehaviour):
 
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = "write"
 
     def update(self) -> py_trees.common.Status:
         sv = self.sv
@@ -40,7 +41,8 @@ class Perceive(DisasmBehaviour):
                 return True  # only ever seen half hidden, and not found again with a clear view: a phantom
             return bool(image.depth_m[v, u] > pc[2] + MISSED_BELOW_M)
 
-        touched = sv.model.update(detections, sv.world.time, tools, missed)
+        touched = self.objects.update(detections, sv.world.time, tools, missed)
+        self.objects_written()
         sv.last_frames[robot] = (image, detections)
         self.feedback_message = f"{len(detections)} detections, {len(touched)} tracks updated"
         return py_trees.common.Status.SUCCESS

@@ -1,96 +1,67 @@
-"""RankTargets: the paper's rule: class priority, then Euclidean distance, within 85% of the reach."""
+"""RankTargets and its conditions: ask the coordination service's allocation which target this robot may take.
+
+The rule itself (the paper's class precedence, or the physical cost with its named weights) lives in
+``bt_disasm.coordination.allocation``; these nodes only ask it and write the answer to a port.
+"""
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
 from bt_disasm.config import UR10_REACH_M
-from bt_disasm.worldmodel import TrackState
+from bt_disasm.coordination.allocation import RobotSite, policy_named, rank_candidates
 
 from .base import ROBOT_PORT, DisasmBehaviour
 
-
-YIELD_WEIGHT = 0.5  # how strongly a robot leaves a target to another robot that is nearer to it
-CROWD_RADIUS_M = 0.35  # targets this close to one another robot is picking crowd it (arms too close to work)
-CROWD_WEIGHT = 1.0
+FROM_CELL = -1.0  # a numeric port left at this takes the cell's coordination parameter
 
 
 class RankTargets(DisasmBehaviour):
-    """``precedence: class`` is the paper's rule (nothing of a lower class while a higher one remains);
-    ``physical`` makes every uncovered object a candidate, ordered by distance (plus ``class_step_m`` per class
-    of priority: 0 by default, since sending every robot to the screws first crowds them into the middle of the
-    pack while the leaf-cell stacks, the longest chains of work, wait), by how much
-    nearer another robot is (so robots keep to their side and none idles while reachable work remains), and
-    away from the targets the others are picking (arms side by side over neighbouring stacks block each other). A robot
-    only takes objects it has a bin for."""
+    """``precedence: class`` is the paper's rule (nothing of a lower class while a higher one remains, then
+    nearest first); ``physical`` makes every uncovered object a candidate, ordered by the physical cost (see
+    ``PhysicalCost``). A robot only takes objects it has a bin for."""
 
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
-        "reach_fraction": PortInformation(data_type=float, required=False, default_value=0.85, description="of the 1.3 m UR10 reach"),
+        "reach_fraction": PortInformation(
+            data_type=float, required=False, default_value=FROM_CELL, description="of the 1.3 m UR10 reach; -1: the cell's coordination.reach_fraction"
+        ),
         "precedence": PortInformation(data_type=str, required=False, default_value="class", description="class | physical"),
         "class_step_m": PortInformation(
-            data_type=float, required=False, default_value=0.0, description="physical: extra distance per class of priority"
+            data_type=float, required=False, default_value=FROM_CELL, description="physical: extra distance per class of priority; -1: the cell's"
         ),
     }
     OUTPUT_PORTS = {"target": PortInformation(data_type=int, required=True, description="chosen track id")}
 
+    def _port_or_param(self, port: str, param: str) -> float:
+        v = self.get_input(port)
+        return getattr(self.params, param) if v == FROM_CELL else float(v)
+
+    def _site(self, name: str) -> RobotSite:
+        cell = self.sv.cell
+        return RobotSite(name, cell.robot(name).base_xyz, frozenset(b.object_class for b in cell.bins if b.robot == name))
+
     def candidates(self, blocked_count: bool = False) -> list:
         """Targets this robot may take now, best first (``blocked_count``: also those only other robots are
         in the way of)."""
-        sv = self.sv
-        rc = sv.cell.robot(self.robot)
-        shoulder = np.array([rc.base_xyz[0], rc.base_xyz[1], rc.base_xyz[2] + 0.1273])
-        reach = self.get_input("reach_fraction") * UR10_REACH_M
-        priority = {c: i for i, c in enumerate(sv.pack.classes)}
-        active = sv.model.active()
-        if not active:
-            return []
-        mode = self.get_input("precedence")
-        if mode not in ("class", "physical"):
-            raise ValueError(f"precedence '{mode}' should be class or physical")
-        # strict precedence by class: nothing of a lower class while a higher one is still in the pack
-        top = min(priority.get(t.object_class, len(priority)) for t in active)
-        out = []
-        for t in active:
-            rank = priority.get(t.object_class, len(priority))
-            if t.state != TrackState.DETECTED or (mode == "class" and rank != top):
-                continue
-            if sv.unreachable.get((self.robot, t.id), -1.0) > self.now:
-                continue  # this robot just failed to reach it: try the next best one
-            if not blocked_count and sv.blocked.get((self.robot, t.id), -1.0) > self.now:
-                continue  # other robots are in the way: try another one meanwhile
-            if t.occluded:
-                continue  # seen only in part behind an arm or a carried object: wait for a clear view
-            if t.stale:
-                continue  # seen before what lay on it was lifted away: look again first
-            if sv.model.covered(t) or np.linalg.norm(t.grasp_point - shoulder) > reach:
-                continue
-            if not sv.cell.has_bin(self.robot, t.object_class):
-                continue  # nowhere to put it: a robot with a bin for that class will take it
-            out.append(t)
-        base = np.array(rc.base_xyz)
-        others = [r for r in sv.cell.robots if r.name != self.robot]
-        busy_at = [t.grasp_point[:2] for t in active if t.state in (TrackState.CLAIMED, TrackState.GRASPED) and t.owner != self.robot]
-
-        class_step = self.get_input("class_step_m")
-
-        def cost(t) -> tuple:
-            mine = math.dist(t.grasp_point, base)
-            if mode == "class":
-                return (mine, t.id)
-            nearest_other = min(
-                (math.dist(t.grasp_point, o.base_xyz) for o in others if sv.cell.has_bin(o.name, t.object_class)), default=math.inf
-            )
-            crowd = sum(max(0.0, CROWD_RADIUS_M - math.dist(t.grasp_point[:2], p)) for p in busy_at)
-            c = priority.get(t.object_class, len(priority)) * class_step + mine + YIELD_WEIGHT * max(0.0, mine - nearest_other) + CROWD_WEIGHT * crowd
-            return (round(c, 9), t.id)
-
-        out.sort(key=cost)
-        return out
+        sv, model = self.sv, self.objects
+        policy = policy_named(self.get_input("precedence"), self.params, self._port_or_param("class_step_m", "class_step_m"))
+        ranked = rank_candidates(
+            self._site(self.robot),
+            [self._site(r.name) for r in sv.cell.robots if r.name != self.robot],
+            model.active(),
+            sv.pack.classes,
+            policy,
+            self.coordinator.holdoffs,
+            self.now,
+            model.covered,
+            self._port_or_param("reach_fraction", "reach_fraction") * UR10_REACH_M,
+            include_blocked=blocked_count,
+        )
+        return [c.track for c in ranked]
 
     def update(self) -> py_trees.common.Status:
         cands = self.candidates()
@@ -128,18 +99,16 @@ class TargetKnown(RankTargets):
         return py_trees.common.Status.SUCCESS if cands else py_trees.common.Status.FAILURE
 
 
-LOOK_SLACK_S = 0.6  # a robot resting at home looks again every half second (the wait in its tree)
-
-
 class AwaitLook(TargetKnown):
     """After a drop with nothing known to take: wait where it is (RUNNING) for another robot's look from home
     instead of going home to look itself, when that look comes sooner than this robot could get home; SUCCESS as
-    soon as a target may be taken, FAILURE (go home after all) when no such look comes or it brought nothing.
+    soon as a target may be taken, FAILURE (go home after all) when no such look comes, it brought nothing, or
+    the coordinator asks this robot to yield.
 
     Why: what a robot uncovers (the cell under the one it lifted) must be seen afresh before anyone picks it,
-    and every robot's home view serves all of them. With a stack or two per robot that meant a trip home every
-    second pick; at velocity scaling 0.1 a trip home costs some 10 s, and in a three-robot cell a third of all
-    motion went into them. The others go home anyway; their look serves this robot too."""
+    and every robot's home view serves all of them. The others go home anyway; their look serves this robot
+    too. A robot resting at home looks again every ``idle_poll_s``; this waits that long past the other's
+    arrival, plus ``look_slack_s``."""
 
     def initialise(self) -> None:
         sv, robot = self.sv, self.robot
@@ -158,15 +127,14 @@ class AwaitLook(TargetKnown):
             return
         trip = sv.motion.direct_duration(robot, np.asarray(sv.cell.robot(robot).home_q, dtype=float))
         if trip is not None and min(looks) - now < trip:
-            self._until = min(looks) + LOOK_SLACK_S
+            self._until = min(looks) + self.params.idle_poll_s + self.params.look_slack_s
 
     def _target_known(self) -> bool:
         """``candidates()`` is non-empty, recomputed only when it can have changed (ticked every step while
         waiting): the world model changed (a look, a claim, a grasp) or one of this robot's hold-offs ran out."""
-        sv, now = self.sv, self.now
-        if self._known is None or self._known[0] != sv.model.version or now >= self._known[1]:
-            holds = [t for (r, _), t in (*sv.blocked.items(), *sv.unreachable.items()) if r == self.robot and t > now]
-            self._known = (sv.model.version, min(holds, default=math.inf), bool(self.candidates()))
+        now = self.now
+        if self._known is None or self._known[0] != self.objects.version or now >= self._known[1]:
+            self._known = (self.objects.version, self.coordinator.holdoffs.next_expiry(self.robot, now), bool(self.candidates()))
         return self._known[2]
 
     def update(self) -> py_trees.common.Status:
@@ -175,8 +143,10 @@ class AwaitLook(TargetKnown):
         if self._target_known():
             self.feedback_message = "a look brought a target"
             return py_trees.common.Status.SUCCESS
-        if self.now >= self._until:
+        if self.now >= self._until or self.asked_to_yield():
             self.feedback_message = "no look from another robot comes sooner than the way home"
             return py_trees.common.Status.FAILURE
         self.feedback_message = f"waiting for another robot's look until t={self._until:.2f}"
         return py_trees.common.Status.RUNNING
+
+

@@ -1,5 +1,6 @@
 """Small nodes the disassembly trees need around the six main behaviours: waiting in sim time, giving up
-reservations after a failure, and asking whether any work is left."""
+reservations after a failure, asking whether any work is left, and getting out of the others' way when the
+coordinator says so."""
 
 from __future__ import annotations
 
@@ -8,15 +9,22 @@ from py_trees.ports import PortInformation
 
 from .base import ROBOT_PORT, DisasmBehaviour
 
+FROM_CELL = -1.0
+
 
 class WaitSim(DisasmBehaviour):
-    """RUNNING for ``seconds`` of sim time (py_trees' timers use the wall clock)."""
+    """RUNNING for ``seconds`` of sim time (py_trees' timers use the wall clock); by default the cell's
+    ``coordination.idle_poll_s``, the pace at which an idle robot looks again (AwaitLook counts on it)."""
 
-    INPUT_PORTS = {"seconds": PortInformation(data_type=float, required=True, description="sim-time seconds")}
+    INPUT_PORTS = {
+        "seconds": PortInformation(data_type=float, required=False, default_value=FROM_CELL, description="sim-time seconds; -1: the cell's idle_poll_s")
+    }
     OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = None
 
     def initialise(self) -> None:
-        self._until = self.sv.world.time + self.get_input("seconds")
+        s = self.get_input("seconds")
+        self._until = self.sv.world.time + (self.params.idle_poll_s if s == FROM_CELL else s)
 
     def update(self) -> py_trees.common.Status:
         return py_trees.common.Status.SUCCESS if self.sv.world.time >= self._until else py_trees.common.Status.RUNNING
@@ -27,17 +35,16 @@ class ReleaseReservations(DisasmBehaviour):
 
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = "write"
 
     def update(self) -> py_trees.common.Status:
         sv = self.sv
         sv.reservations.release_claims(self.robot, self.now)
+        self.objects_written()
         sv.motion.scene.release(self.robot)  # and any pick corridor
         if sv.grippers[self.robot].held is None:
             sv.reservations.release_zones(self.robot, self.now)
-        rec = sv.current.get(self.robot)
-        if rec is not None and rec.t_drop is None and sv.grippers[self.robot].held is None:
-            sv.records.remove(rec)  # an aborted attempt is not a removal
-            sv.current.pop(self.robot)
+            sv.removals.aborted(self.robot)
         return py_trees.common.Status.SUCCESS
 
 
@@ -52,7 +59,7 @@ class WorkRemains(DisasmBehaviour):
 
     def update(self) -> py_trees.common.Status:
         sv = self.sv
-        if sv.model.unfinished():
+        if self.objects.unfinished():
             return py_trees.common.Status.SUCCESS
         now = sv.world.time
         if any(r.controller.busy_until > now for n, r in sv.world.robots.items() if n != self.robot):
@@ -67,6 +74,7 @@ class Holding(DisasmBehaviour):
 
     INPUT_PORTS = {"robot": ROBOT_PORT}
     OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = None
 
     def update(self) -> py_trees.common.Status:
         held = self.sv.grippers[self.robot].held is not None
@@ -83,14 +91,55 @@ class ClearOfPack(DisasmBehaviour):
 
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
-        "margin_m": PortInformation(data_type=float, required=False, default_value=0.1, description="added to the tray's footprint"),
-        "height_m": PortInformation(data_type=float, required=False, default_value=0.3, description="above the tray's top"),
+        "margin_m": PortInformation(data_type=float, required=False, default_value=FROM_CELL, description="added to the tray's footprint; -1: the cell's clear_margin_m"),
+        "height_m": PortInformation(data_type=float, required=False, default_value=FROM_CELL, description="above the tray's top; -1: the cell's clear_height_m"),
     }
     OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = None
 
     def update(self) -> py_trees.common.Status:
-        sv = self.sv
+        sv, p = self.sv, self.params
+        margin = p.clear_margin_m if self.get_input("margin_m") == FROM_CELL else self.get_input("margin_m")
+        height = p.clear_height_m if self.get_input("height_m") == FROM_CELL else self.get_input("height_m")
         q = sv.motion.start_q(self.robot)
         x, y, z = sv.motion.scene.arms[self.robot].kin.tool_pose(q)[:3, 3]
-        over = sv.pack.over_tray(x, y, self.get_input("margin_m")) and z < sv.pack.tray_top_z + self.get_input("height_m")
+        over = sv.pack.over_tray(x, y, margin) and z < sv.pack.tray_top_z + height
         return py_trees.common.Status.FAILURE if over else py_trees.common.Status.SUCCESS
+
+
+class YieldRequested(DisasmBehaviour):
+    """SUCCESS when the coordinator has told this robot to get out of the others' way (a cycle of waits, or
+    another robot blocked by this one at rest); then the tree parks it (PlanMove goal: park) and AwaitRelease
+    holds it there."""
+
+    BT_NODE_KIND = "Condition"
+
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = None
+
+    def update(self) -> py_trees.common.Status:
+        order = self.coordinator.yield_order(self.robot)
+        if order is None:
+            return py_trees.common.Status.FAILURE
+        self.feedback_message = f"yield to {order.beneficiary}: {order.reason}"
+        return py_trees.common.Status.SUCCESS
+
+
+class AwaitRelease(DisasmBehaviour):
+    """RUNNING while this robot's yield order stands (parked out of the way); SUCCESS once the coordinator
+    releases it (the robot it yielded to has its object, or no longer needs the room)."""
+
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+    OBJECTS_ACCESS = None
+
+    def initialise(self) -> None:
+        self.coordinator.parked(self.robot, self.now)
+
+    def update(self) -> py_trees.common.Status:
+        if self.coordinator.released(self.robot):
+            return py_trees.common.Status.SUCCESS
+        order = self.coordinator.yield_order(self.robot)
+        self.feedback_message = f"parked for {order.beneficiary}" if order else "parked"
+        return py_trees.common.Status.RUNNING

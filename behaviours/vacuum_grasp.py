@@ -12,16 +12,18 @@ import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
+from bt_disasm.planning import pick
 from bt_disasm.planning.errors import BlockedError, ConflictError, MotionError
 from bt_disasm.sim.kinematics import pose_matrix
 from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
-from .plan_move import HOVER_M, RETRY_FOR_S, RETRY_S, lift_pose, stack_bodies
 
 
 class VacuumGrasp(DisasmBehaviour):
     """Descend onto the target, attach it by suction on contact, commit the lift clear of the tray and the twist."""
+
+    OBJECTS_ACCESS = "write"
 
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
@@ -37,16 +39,16 @@ class VacuumGrasp(DisasmBehaviour):
         self._pending = None
         self._retry_at = self.now
         sv, robot = self.sv, self.robot
-        self._track = sv.model.tracks.get(self.get_input("target"))
+        self._track = self.objects.tracks.get(self.get_input("target"))
         if self._track is None:
             self._error = "unknown target"
             return
         # the target and what lies under it may be touched by the cup / held object on the vertical moves
-        self._ignore = stack_bodies(sv, self._track)
+        self._ignore = pick.stack_bodies(sv.motion, self.objects, self._track)
         T = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         self._above = T  # where the approach starts: the way back out if the cup finds nothing
         self._reason = None
-        goal = pose_matrix(self._track.grasp_point + np.array([0, 0, HOVER_M]), T[:3, :3])
+        goal = pose_matrix(self._track.grasp_point + np.array([0, 0, self.params.hover_m]), T[:3, :3])
         self._start(lambda: sv.motion.cartesian(robot, [goal], self._ignore, "approach"), "approach")
 
     def terminate(self, new_status: py_trees.common.Status) -> None:
@@ -56,7 +58,7 @@ class VacuumGrasp(DisasmBehaviour):
     def _start(self, make, label: str, optional: bool = False) -> None:
         """Plan and commit a Cartesian segment; wait (RUNNING) while it conflicts with where others rest."""
         self._pending = (make, label, optional)
-        self._give_up_at = self.now + RETRY_FOR_S
+        self._give_up_at = self.now + self.params.conflict_give_up_s
         self._try()
 
     def _try(self) -> None:
@@ -70,7 +72,9 @@ class VacuumGrasp(DisasmBehaviour):
                 self.sv.log("INFO", f"{self.robot}: skipping {label}: {e}")
                 return
             self._segment = None
-            self._retry_at = self.now + RETRY_S
+            if e.blockers:
+                self.coordinator.blocked(self.robot, e.blockers, f"{label} ({self._track.label})", "in the way of the vertical move", self.now)
+            self._retry_at = self.now + self.params.conflict_retry_s
             if self.now >= self._give_up_at:
                 self._pending = None
                 if not optional:
@@ -84,6 +88,8 @@ class VacuumGrasp(DisasmBehaviour):
                 self._error = str(e)
 
     def update(self) -> py_trees.common.Status:
+        if self._pending is not None and self._pending[1] == "approach" and self.asked_to_yield():
+            return self.fail("yielding: the coordinator asks this robot to get out of the way")
         if self._pending is not None and self._error is None and self.now >= self._retry_at:
             self._try()
         sv, robot = self.sv, self.robot
@@ -120,7 +126,8 @@ class VacuumGrasp(DisasmBehaviour):
             self._reason = "no contact at the suction cup"
             # the cup was where the track says the top face is and felt nothing: that track is wrong (a
             # stale or misplaced detection); if the object is there, the next look makes a fresh track
-            sv.model.set_state(self._track.id, TrackState.LOST)
+            self.objects.set_state(self._track.id, TrackState.LOST)
+            self.objects_written()
             self._phase = "retreat"
             self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
             return
@@ -128,15 +135,15 @@ class VacuumGrasp(DisasmBehaviour):
         tr.object_name = touched
         T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
-        sv.model.set_state(tr.id, TrackState.GRASPED, robot)
-        rec = sv.current.get(robot)
-        if rec is not None:
-            rec.name, rec.t_grasp = touched, self.now
+        self.objects.set_state(tr.id, TrackState.GRASPED, robot)
+        self.objects_written()
+        sv.removals.grasped(robot, touched, self.now)
+        self.coordinator.grasped(robot)
         q = sv.motion.start_q(robot)
         sv.motion.scene.attach(robot, tr, q)
         sv.motion.sync()
         kin = sv.motion.scene.arms[robot].kin
-        up = lift_pose(sv, kin.tool_pose(q))
+        up = pick.lift_pose(sv.cell, sv.pack, kin.tool_pose(q))
         twist = up.copy()
         a = math.radians(self.get_input("twist_deg"))
         Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])

@@ -13,6 +13,7 @@ from typing import Any
 
 import yaml
 
+from .coordination.params import CoordinationParams
 from .resources import resolve_named
 
 # The paper's class priority (section 3.2.2): cover, screws, cables, plates, modules, leaf cells.
@@ -57,6 +58,7 @@ class RobotConfig:
     base_yaw: float  # radians
     home_q: tuple[float, ...]
     color: tuple[int, int, int] = (50, 110, 200)
+    park_q: tuple[float, ...] | None = None  # where it goes to get out of the others' way (None: computed)
 
 
 @dataclass(frozen=True)
@@ -78,6 +80,7 @@ class CellConfig:
     approach_height_m: float = 0.10
     lift_height_m: float = 0.12
     drop_clearance_m: float = 0.10  # tool height above the bin walls at release
+    coordination: CoordinationParams = field(default_factory=CoordinationParams)  # the cell's `coordination:` block
 
     def robot(self, name: str) -> RobotConfig:
         for r in self.robots:
@@ -244,6 +247,7 @@ def load_cell(value: str | Path) -> CellConfig:
     for i, rd in enumerate(r.get("robots", kind=list)):
         rr = r.sub(f"robots[{i}]", rd)
         home = rr.vec("home_q", 6)
+        park = rr.vec("park_q", 6) if "park_q" in rd else None
         robots.append(
             RobotConfig(
                 name=rr.get("name", kind=str),
@@ -251,6 +255,7 @@ def load_cell(value: str | Path) -> CellConfig:
                 base_yaw=math.radians(float(rr.get("base_yaw_deg", 0.0, (int, float)))),
                 home_q=home,
                 color=tuple(rr.get("color", [50, 110, 200], list)),  # type: ignore[arg-type]
+                park_q=park,
             )
         )
     if not robots:
@@ -280,6 +285,10 @@ def load_cell(value: str | Path) -> CellConfig:
         far=float(cam.get("far", 4.0, (int, float))),
     )
     num = (int, float)
+    try:
+        coordination = CoordinationParams.from_mapping(r.get("coordination", {}, dict))
+    except (TypeError, ValueError) as e:
+        r.fail(str(e))
     return CellConfig(
         name=r.get("name", path.stem, str),
         path=path,
@@ -298,6 +307,7 @@ def load_cell(value: str | Path) -> CellConfig:
         approach_height_m=float(r.get("approach_height_m", 0.10, num)),
         lift_height_m=float(r.get("lift_height_m", 0.12, num)),
         drop_clearance_m=float(r.get("drop_clearance_m", 0.10, num)),
+        coordination=coordination,
     )
 
 

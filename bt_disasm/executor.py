@@ -19,6 +19,7 @@ import py_trees
 
 from . import behaviours as _behaviours  # noqa: F401  (importing registers the node types)
 from .config import CellConfig, PackConfig, load_cell, load_pack
+from .coordination import Coordinator
 from .monitor import SafetyMonitor
 from .perception.oracle import OraclePerception
 from .planning.motion import MotionOptions, MotionService
@@ -48,6 +49,7 @@ class RunOptions:
     overrides: dict[str, str] = field(default_factory=dict)  # tree parameters (--set name=value)
     plugins: tuple[str, ...] = ()  # extra behaviour modules (--plugin)
     include_paths: tuple[str, ...] = ()
+    stall_s: float | None = None  # the no-progress watchdog (None: the cell's coordination.stall_s)
 
 
 @dataclass
@@ -110,6 +112,8 @@ class Episode:
             safety_distance_m=self.cell.safety_distance_m,
         )
         motion = MotionService(w, scene, model, mopts, seed=opts.seed)
+        params = self.cell.coordination if opts.stall_s is None else self.cell.coordination.replace(stall_s=opts.stall_s)
+        coordinator = Coordinator(params, tuple(self.robot_names))
         robot_bodies = {r.body for r in w.robots.values()}
         if self.cell.perception == "learned":
             from .perception.learned import LearnedPerception
@@ -127,7 +131,9 @@ class Episode:
             cameras={n: RGBDCamera(w, n, self.cell.camera) for n in self.robot_names},
             grippers={n: VacuumGripper(w, n) for n in self.robot_names},
             perception=perception,
+            coordinator=coordinator,
         )
+        motion.on_commit = coordinator.committed
         bb = py_trees.blackboard.Client(name="executor")
         bb.register_key("/objects", access=py_trees.common.Access.WRITE)
         bb.set("/objects", model)  # the shared object list, as the paper's planner shares its ModelState list
@@ -154,12 +160,20 @@ class Episode:
         self.time_use = {n: {"busy_s": 0.0, "waiting_s": 0.0, "idle_s": 0.0} for n in self.robot_names}
         workers = dict(zip(self.robot_names, self.tree.root.children)) if len(self.tree.root.children) == len(self.robot_names) else {}
         n_stops = 0
+        self.stall: dict | None = None
+        coordinator = self.services.coordinator
         while True:
             self.tree.tick()
             status = self.tree.root.status
+            self._coordinate(coordinator)
             if self.recorder is not None:
                 self.recorder.after_tick(tick)
             if status in (py_trees.common.Status.SUCCESS, py_trees.common.Status.FAILURE):
+                break
+            if coordinator.stalled(w.time):
+                self.stall = coordinator.stall_report(w.time, self._tips(workers))
+                self.services.log("ERROR", f"stall: {self.stall['message']}")
+                status = py_trees.common.Status.FAILURE
                 break
             if w.time >= self.opts.time_limit_s:
                 break
@@ -184,9 +198,7 @@ class Episode:
                 if d > 1e-6:
                     self.path_total[n] += d
                     self.executed[n].append(pos)
-                    rec = self.services.current.get(n)
-                    if rec is not None:
-                        rec.path_length_m += d
+                    self.services.removals.travelled(n, d)
                 holding = self.services.grippers[n].held is not None
                 if self.services.reservations.holders:
                     self.services.reservations.release_on_exit(n, holding, self._link_points(n), w.time)
@@ -199,6 +211,24 @@ class Episode:
         if self.recorder is not None:
             self.recorder.close(report)
         return report
+
+    def _coordinate(self, coordinator: Coordinator) -> None:
+        """Tell the coordinator what it cannot see for itself (which arms are at rest, which hold nothing,
+        how many objects are out) and log what it decides."""
+        w, now = self.world, self.world.time
+        at_rest = {n for n, r in w.robots.items() if r.controller.busy_until <= now}
+        hands_free = {n for n in self.robot_names if self.services.grippers[n].held is None}
+        removed = sum(o.removed for o in w.objects.values())
+        for text in coordinator.update(now, at_rest, hands_free, removed):
+            self.services.log("INFO", f"coordinator: {text}")
+
+    def _tips(self, workers: dict) -> dict[str, str]:
+        """Where each robot's tree stands: its deepest running node and what that node says."""
+        out = {}
+        for n, root in workers.items():
+            tip = root.tip()
+            out[n] = f"{tip.name}: {tip.feedback_message}" if tip is not None else str(root.status.value)
+        return out
 
     def _link_points(self, robot: str) -> np.ndarray:
         return self.world.link_poses(robot)[0]
@@ -216,7 +246,7 @@ class Episode:
         sv = self.services
         w = self.world
         bins = {b.name: b for b in self.cell.bins}
-        by_name = {r.name: r for r in sv.records if r.name}
+        by_name = sv.removals.by_name()
         objects = []
         for spec in self.pack.objects:
             rec = by_name.get(spec.name)
@@ -264,6 +294,8 @@ class Episode:
             "perception": self.cell.perception,
             "velocity_scaling": self.services.motion.opts.velocity_scaling,
             "status": self.final_status.value if hasattr(self.final_status, "value") else str(self.final_status),
+            "stall": self.stall,
+            "yields": [(_r(t), text) for t, text in sv.coordinator.history],
             "robots": robots,
             "objects": objects,
             "removal_order": [o["name"] for o in removal_order],

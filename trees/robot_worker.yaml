@@ -7,6 +7,8 @@
 # claim (putting away anything still held), go home, and wait while work remains (another robot may
 # uncover more); stop when none is left. A robot with free hands whose known work is only blocked by the others
 # waits where it is instead of going home, unless that is over the pack (where it would block them in turn).
+# Each cycle starts by asking the coordinator whether this robot must yield (its wait-for graph found a cycle
+# of waits, or another robot blocked by this one while it rests): then it parks out of the way until released.
 trees:
   RobotWorker:
     _ports: {robot: "", zones: "", hold: until_exit, precedence: class, straight_on: true}
@@ -21,6 +23,16 @@ trees:
               name: cycle
               memory: true
               children:
+                - FailureIsSuccess:
+                    name: yield_if_asked
+                    child:
+                      Sequence:
+                        name: yield
+                        memory: true
+                        children:
+                          - YieldRequested: {name: asked_to_yield, robot: "{robot}"}
+                          - PlanMove: {name: to_park, robot: "{robot}", goal: park}
+                          - AwaitRelease: {name: parked, robot: "{robot}"}
                 - Perceive: {name: perceive, robot: "{robot}"}
                 - Selector:
                     name: work_or_wait
@@ -89,4 +101,4 @@ trees:
                                             - TargetKnown: {name: work_in_sight, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}", blocked_count: true}
                                       - PlanMove: {name: back_home, robot: "{robot}", goal: home}
                             - WorkRemains: {name: work_remains, robot: "{robot}"}
-                            - WaitSim: {name: wait, seconds: 0.5}
+                            - WaitSim: {name: wait}

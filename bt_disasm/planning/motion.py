@@ -126,6 +126,7 @@ class MotionService:
         self.stats = PlanningStats()
         self._query = 0
         self.planned_paths: list[tuple[str, float, np.ndarray]] = []  # robot, time, tool path (for the recording)
+        self.on_commit = None  # called (robot, time) after every commitment: the coordinator hears it moves again
 
     # ------------------------------------------------------------------ helpers
     def controller(self, robot: str):
@@ -147,14 +148,23 @@ class MotionService:
 
     def ik_goal(self, robot: str, poses: list[np.ndarray], q_ref, ignore: frozenset[int] = frozenset(), accept=None) -> np.ndarray:
         """The collision-free IK solution closest to ``q_ref`` (weighted towards the big joints) over all
-        ``poses``; ``accept(q, T)`` may veto a candidate (e.g. when the approach below it is blocked)."""
+        ``poses``; ``accept(q, T)`` may veto a candidate (e.g. when the approach below it is blocked): it returns
+        True, or the robots that stand in the way of the candidate (empty: something else does)."""
         others = self.others_rest(robot)
         cands = self._ik_candidates(robot, poses, q_ref)
+        waits: list[frozenset[str]] = []
         for q, T in cands:
-            if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin) and (accept is None or accept(q, T)):
-                return q
-        if any(self._only_robots_in_way(robot, q, others, ignore) for q, _ in cands):
-            raise BlockedError(f"{robot}: every IK solution is blocked by another robot ({len(cands)} candidates)")
+            if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
+                verdict = True if accept is None else accept(q, T)
+                if verdict is True:
+                    return q
+                if verdict:
+                    waits.append(frozenset(verdict))
+        waits += [self.scene.blockers(robot, q, others, self.opts.robot_margin) for q, _ in cands if self._only_robots_in_way(robot, q, others, ignore)]
+        waits = [w for w in waits if w]
+        if waits:
+            fewest = min(waits, key=lambda b: (len(b), sorted(b)))  # the goal that the fewest robots stand in the way of
+            raise BlockedError(f"{robot}: every IK solution is blocked by another robot ({len(cands)} candidates; {', '.join(sorted(fewest))} in the way)", fewest)
         raise MotionError(f"{robot}: no collision-free IK solution ({len(cands)} candidates)")
 
     def _only_robots_in_way(self, robot: str, q, others: dict, ignore: frozenset[int], check_held: bool = True) -> bool:
@@ -262,7 +272,8 @@ class MotionService:
                 q = cands[0]
                 if not self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin, check_held):
                     if self._only_robots_in_way(robot, q, others, ignore, check_held):
-                        raise BlockedError(f"{robot}: {label}: Cartesian path blocked by another robot")
+                        who = self.scene.blockers(robot, q, others, self.opts.robot_margin, check_held)
+                        raise BlockedError(f"{robot}: {label}: Cartesian path blocked by {', '.join(sorted(who)) or 'another robot'}", who)
                     raise MotionError(f"{robot}: {label}: Cartesian path in collision")
                 qs.append(q)
                 tips.append(T[:3, 3])
@@ -287,11 +298,13 @@ class MotionService:
                 if conflict is None:
                     break
                 if start > horizon + traj.duration + 1.0 or delay > self.opts.max_delay_s:
-                    raise ConflictError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s")
+                    raise ConflictError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s", frozenset(others))
                 delay += self.opts.delay_step_s
             self.stats.delays_s.append(delay)
             t0 = t0 + delay
         seg = ctrl.commit(t0, traj, label)
+        if self.on_commit is not None:
+            self.on_commit(robot, now)
         arm = self.scene.arms[robot]
         tips = np.array([arm.kin.tool_pose(q)[:3, 3] for q in traj.positions[:: max(1, len(traj.positions) // 60)]])
         self.planned_paths.append((robot, now, tips))

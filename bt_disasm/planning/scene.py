@@ -216,17 +216,25 @@ class PlanningScene:
     def claim_blocked(self, robot: str, qs: list[np.ndarray], column: tuple | None, others: dict[str, np.ndarray], margin: float) -> bool:
         """Would this corridor come within ``margin`` of where the others (and what they hold) will rest, or of
         corridors they have claimed?"""
+        return bool(self.claim_blockers(robot, qs, column, others, margin, first_only=True))
+
+    def claim_blockers(
+        self, robot: str, qs: list[np.ndarray], column: tuple | None, others: dict[str, np.ndarray], margin: float, first_only: bool = False
+    ) -> frozenset[str]:
+        """The others whose rest (and what they hold) or claimed corridor this corridor would come within
+        ``margin`` of (``first_only``: stop at the first)."""
         mine = self._claim_args.get(robot)
         self.claim(robot, qs, column)
+        out: set[str] = set()
         try:
             for n, oq in others.items():
                 self.set_q(n, oq)
                 theirs = self._bodies(n) + self.claims.get(n, [])
-                for g in self.claims[robot]:
-                    for b in theirs:
-                        if p.getClosestPoints(g, b, margin, physicsClientId=self.client):
-                            return True
-            return False
+                if any(p.getClosestPoints(g, b, margin, physicsClientId=self.client) for g in self.claims[robot] for b in theirs):
+                    out.add(n)
+                    if first_only:
+                        break
+            return frozenset(out)
         finally:
             self.release(robot)
             if mine is not None:
@@ -294,6 +302,29 @@ class PlanningScene:
                     if any(p.getClosestPoints(b, g, gap, physicsClientId=c) for b in bodies):
                         return False
         return True
+
+    def link_points(self, robot: str, q) -> np.ndarray:
+        """World positions of ``robot``'s link frames at ``q`` (N, 3)."""
+        arm = self.arms[robot]
+        self.set_q(robot, q)
+        n = p.getNumJoints(arm.body, physicsClientId=self.client)
+        states = p.getLinkStates(arm.body, list(range(n)), computeForwardKinematics=True, physicsClientId=self.client)
+        return np.array([s[4] for s in states])
+
+    def blockers(self, robot: str, q, others: dict[str, np.ndarray], robot_margin: float, check_held: bool = True) -> frozenset[str]:
+        """The other robots (where they rest, what they hold, the corridors they claimed) within the margin of
+        ``robot`` at ``q``: whom it waits on when only robots block ``q``."""
+        c = self.client
+        self.set_q(robot, q)
+        mine = [self.arms[robot].body] + ([self.held[robot][0]] if robot in self.held and check_held else [])
+        gap = max(robot_margin, self.clearance)
+        out = set()
+        for n, oq in others.items():
+            self.set_q(n, oq)
+            theirs = self._bodies(n) + self.claims.get(n, [])
+            if any(p.getClosestPoints(b, ob, gap, physicsClientId=c) for b in mine for ob in theirs):
+                out.add(n)
+        return frozenset(out)
 
     def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> bool:
         # PyBullet keeps stale contact points between detections: ask the pair once more.

@@ -1,0 +1,134 @@
+"""The coordinator: the one place that knows who waits on whom, who must yield, and whether the cell still
+makes progress.
+
+Behaviours report (``blocked``: only these robots stand in my way; ``committed``: I move again; ``grasped``),
+and poll (``yield_order``: must I get out of the way?; ``released``: may I come back?). The executor calls
+``update`` once a tick with what it sees of the robots; nothing here touches PyBullet.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .holdoffs import HoldOffs
+from .params import CoordinationParams
+from .waitfor import WaitForGraph
+from .watchdog import StallWatchdog
+
+
+@dataclass
+class YieldOrder:
+    robot: str
+    beneficiary: str
+    reason: str
+    since: float
+    grasps_at_order: int  # the beneficiary's grasp count when the order was given
+    parked_at: float | None = None
+
+
+@dataclass
+class Coordinator:
+    params: CoordinationParams
+    robots: tuple[str, ...]  # the cell's order: earlier robots have priority when one must yield
+    holdoffs: HoldOffs = field(default_factory=HoldOffs)
+    graph: WaitForGraph = field(default_factory=WaitForGraph)
+    orders: dict[str, YieldOrder] = field(default_factory=dict)
+    watchdog: StallWatchdog | None = None
+    grasps: dict[str, int] = field(default_factory=dict)
+    last_commit: dict[str, float] = field(default_factory=dict)
+    refreshed: dict[str, float] = field(default_factory=dict)  # waiter -> when its wait was last reported
+    rest_since: dict[str, float] = field(default_factory=dict)  # robot -> since when it has stood still
+    history: list[tuple[float, str]] = field(default_factory=list)  # (time, what was decided), for the log
+
+    def __post_init__(self) -> None:
+        if self.watchdog is None:
+            self.watchdog = StallWatchdog(self.params.stall_s)
+
+    # ------------------------------------------------------------ reports from behaviours
+    def blocked(self, robot: str, blockers: set[str] | frozenset[str], what: str, why: str, now: float) -> None:
+        """Only ``blockers`` stand between ``robot`` and ``what``."""
+        self.graph.wait(robot, set(blockers), what, why, now)
+        self.refreshed[robot] = now
+
+    def committed(self, robot: str, now: float) -> None:
+        """``robot`` committed a motion: it waits on nobody now."""
+        self.graph.clear(robot)
+        self.refreshed.pop(robot, None)
+        self.last_commit[robot] = now
+
+    def grasped(self, robot: str) -> None:
+        self.grasps[robot] = self.grasps.get(robot, 0) + 1
+
+    def hold_off(self, robot: str, track_id: int, now: float, blocked: bool) -> None:
+        """Leave ``track_id`` alone for the blocked or the unreachable hold-off."""
+        secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
+        self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked)
+
+    # ------------------------------------------------------------ polls from behaviours
+    def yield_order(self, robot: str) -> YieldOrder | None:
+        return self.orders.get(robot)
+
+    def parked(self, robot: str, now: float) -> None:
+        o = self.orders.get(robot)
+        if o is not None and o.parked_at is None:
+            o.parked_at = now
+
+    def cancel_yield(self, robot: str, now: float, why: str) -> None:
+        if self.orders.pop(robot, None) is not None:
+            self.history.append((now, f"{robot} cannot yield ({why})"))
+
+    def released(self, robot: str) -> bool:
+        return robot not in self.orders
+
+    # ------------------------------------------------------------ once a tick
+    def update(self, now: float, at_rest: set[str], hands_free: set[str], removed: int) -> list[str]:
+        """Drop waits nobody re-reported, end yield orders whose reason is gone, give a new one if the graph
+        needs it, feed the watchdog. Returns what was decided this tick (for the log)."""
+        p = self.params
+        said: list[str] = []
+        for r in self.robots:
+            if r not in at_rest:
+                self.rest_since.pop(r, None)
+            else:
+                self.rest_since.setdefault(r, now)
+        # a robot counts as at rest for the graph once it has stood still the bound: one that pauses for a
+        # drop or a look between moves goes on by itself
+        settled = {r for r, t in self.rest_since.items() if now - t >= p.yield_after_s}
+        stale_after = p.blocked_hold_s + p.idle_poll_s + 1.0
+        for waiter in [w for w, t in self.refreshed.items() if now - t > stale_after]:
+            self.graph.clear(waiter)
+            del self.refreshed[waiter]
+        for robot, o in list(self.orders.items()):
+            b = o.beneficiary
+            done = self.grasps.get(b, 0) > o.grasps_at_order
+            # it no longer waits on this robot and has stood still a while since: it does not need the room
+            quiet_since = max(self.last_commit.get(b, o.since), o.since)
+            moved_on = robot not in self.graph.blockers(b) and b in settled and now - quiet_since > p.yield_after_s
+            if o.parked_at is not None and (done or moved_on) or now - o.since > p.park_hold_max_s:
+                del self.orders[robot]
+                said.append(f"{robot} may come back ({b} {'has its object' if done else 'no longer waits on it'})")
+        free = {r for r in hands_free if r not in self.orders}
+        decided = self.graph.resolve(now, p.yield_after_s, settled, free, list(self.robots), set(self.orders))
+        if decided is not None:
+            yielder, beneficiary, reason = decided
+            self.orders[yielder] = YieldOrder(yielder, beneficiary, reason, now, self.grasps.get(beneficiary, 0))
+            said.append(f"{yielder} yields to {beneficiary}: {reason}")
+        self.watchdog.progress(removed, now)
+        self.history += [(now, s) for s in said]
+        return said
+
+    def stalled(self, now: float) -> bool:
+        return self.watchdog.stalled(now)
+
+    def stall_report(self, now: float, tips: dict[str, str]) -> dict:
+        """Who waits on whom and for what, and where each robot's tree stands."""
+        waits = self.graph.describe(now)
+        idle = self.params.stall_s
+        parts = waits or [f"{r}: {tip}" for r, tip in tips.items()]
+        return {
+            "t": round(now, 3),
+            "no_removal_for_s": round(now - self.watchdog.last_progress, 3),
+            "message": f"nothing removed for {idle:.0f} s: " + "; ".join(parts),
+            "waits": [vars(e) for e in self.graph.all_edges()],
+            "robots": tips,
+        }
