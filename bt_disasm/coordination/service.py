@@ -124,7 +124,7 @@ class Coordinator:
         """Who waits on whom and for what, and where each robot's tree stands."""
         waits = self.graph.describe(now)
         idle = self.params.stall_s
-        parts = waits or [f"{r}: {tip}" for r, tip in tips.items()]
+        parts = waits + [f"{r} at {tip}" for r, tip in tips.items()]
         return {
             "t": round(now, 3),
             "no_removal_for_s": round(now - self.watchdog.last_progress, 3),

@@ -34,16 +34,17 @@ def test_straight_on_false_goes_home_after_every_drop():
     assert len(after) >= 3 and set(after) == {"home"}
 
 
-def test_hold_offs_expire_and_are_dropped():
+def test_hold_offs_last_the_cells_parameters_and_expire():
     ep = Episode(RunOptions(cell="ur10_x1", perception="oracle", seed=0))
     try:
-        sv = ep.services
-        sv.hold_off("ur10_1", 1, 0.5, blocked=True)  # only other robots were in the way
-        sv.hold_off("ur10_1", 2, 3.0, blocked=False)  # no way to reach it
-        assert sv.blocked == {("ur10_1", 1): 0.5} and sv.unreachable == {("ur10_1", 2): 3.0}
-        ep.world.time = 1.0
-        sv.hold_off("ur10_1", 3, 0.5, blocked=True)
-        assert sv.blocked == {("ur10_1", 3): 1.5} and sv.unreachable == {("ur10_1", 2): 3.0}
+        co = ep.services.coordinator
+        co.hold_off("ur10_1", 1, 0.0, blocked=True)  # only other robots were in the way: blocked_hold_s
+        co.hold_off("ur10_1", 2, 0.0, blocked=False)  # no way to reach it: unreachable_hold_s
+        p = co.params
+        assert co.holdoffs.blocked == {("ur10_1", 1): p.blocked_hold_s}
+        assert co.holdoffs.unreachable == {("ur10_1", 2): p.unreachable_hold_s}
+        co.hold_off("ur10_1", 3, 1.0, blocked=True)  # the first has run out by then and is dropped
+        assert co.holdoffs.blocked == {("ur10_1", 3): 1.0 + p.blocked_hold_s}
     finally:
         ep.close()
 
@@ -79,9 +80,12 @@ def _await_look_wait(tree_episode, cell: str) -> float:
 
 def test_await_look_waits_for_a_robot_at_home_not_for_none(tree_episode):
     # ur10_2 rests at home (it has no tree here): its look comes at once, far sooner than ur10_1 could get home,
-    # so ur10_1 waits for it where it is (LOOK_SLACK_S) before giving up, since that look brings nothing new
-    from bt_disasm.behaviours.rank_targets import LOOK_SLACK_S
+    # so ur10_1 waits for it where it is (one idle poll plus the look slack) before giving up, since that look
+    # brings nothing new
+    from bt_disasm.coordination import CoordinationParams
 
+    p = CoordinationParams()
+    slack = p.idle_poll_s + p.look_slack_s
     waited = _await_look_wait(tree_episode, "ur10_x2")
-    assert LOOK_SLACK_S - 0.05 <= waited <= LOOK_SLACK_S + 0.1
+    assert slack - 0.05 <= waited <= slack + 0.1
     assert _await_look_wait(tree_episode, "ur10_x1") < 0.05  # alone in the cell: no look to wait for, go home

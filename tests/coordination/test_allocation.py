@@ -1,0 +1,82 @@
+"""Allocation on plain tracks: the paper's class precedence, the physical cost's named weights, and the
+filters every policy shares (hold-offs, bins, reach, covered, stale)."""
+
+import numpy as np
+import pytest
+
+from bt_disasm.coordination import ClassPrecedence, CoordinationParams, HoldOffs, PhysicalCost, RobotSite, policy_named
+from bt_disasm.coordination.allocation import rank_candidates
+from bt_disasm.worldmodel import Track, TrackState
+
+CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
+ALL = frozenset(CLASSES)
+LEFT = RobotSite("left", (-0.56, 0.0, 0.0), ALL)
+RIGHT = RobotSite("right", (0.56, 0.0, 0.0), ALL)
+
+
+def _track(i: int, cls: str, x: float, y: float = 0.0, z: float = 0.05, **kw) -> Track:
+    t = Track(i, cls, np.array([x, y, z]), (x, y, 0.1, 0.1, 0.0), z, 1.0, 0.0, 0.0)
+    for k, v in kw.items():
+        setattr(t, k, v)
+    return t
+
+
+def _rank(tracks, me=LEFT, others=(RIGHT,), policy=None, holdoffs=None, now=0.0, covered=lambda t: False, **kw):
+    policy = policy or PhysicalCost()
+    return [c.track.id for c in rank_candidates(me, others, tracks, CLASSES, policy, holdoffs or HoldOffs(), now, covered, 1.105, **kw)]
+
+
+def test_class_precedence_takes_nothing_of_a_lower_class_while_a_higher_remains():
+    tracks = [_track(1, "leaf_cell", -0.2), _track(2, "screw", 0.1), _track(3, "screw", 0.0)]
+    assert _rank(tracks, policy=ClassPrecedence()) == [3, 2]
+
+
+def test_physical_cost_is_nearest_first_and_leaves_far_side_targets_to_the_nearer_robot():
+    near_me, middle, near_them = _track(1, "leaf_cell", -0.25), _track(2, "leaf_cell", 0.0), _track(3, "leaf_cell", 0.25)
+    assert _rank([near_them, middle, near_me]) == [1, 2, 3]
+    # alone in the cell nobody is nearer: distance alone orders them
+    assert _rank([near_them, middle, near_me], others=()) == [1, 2, 3]
+    heavy = PhysicalCost(yield_weight=10.0)
+    costs = {
+        c.track.id: c.cost for c in rank_candidates(LEFT, [RIGHT], [near_them, middle], CLASSES, heavy, HoldOffs(), 0.0, lambda t: False, 2.0)
+    }
+    assert costs[3] - costs[2] > 4.0  # 10 per metre the other robot is nearer
+
+
+def test_crowding_keeps_a_robot_away_from_what_another_is_picking():
+    beside = _track(1, "leaf_cell", -0.10, 0.0)
+    apart = _track(2, "leaf_cell", -0.10, 0.30)
+    busy = _track(3, "leaf_cell", -0.10, -0.05, state=TrackState.CLAIMED, owner="right")
+    assert _rank([beside, apart, busy], policy=PhysicalCost(crowd_weight=5.0))[0] == 2
+    assert _rank([beside, apart, busy], policy=PhysicalCost(crowd_weight=0.0))[0] == 1
+
+
+def test_hold_offs_bins_reach_cover_and_stale_views_filter_every_policy():
+    h = HoldOffs()
+    h.hold_off("left", 1, until=1.0, now=0.0, blocked=True)
+    h.hold_off("left", 2, until=5.0, now=0.0, blocked=False)
+    tracks = [
+        _track(1, "leaf_cell", -0.2),
+        _track(2, "leaf_cell", -0.1),
+        _track(3, "cable", -0.1, 0.2),
+        _track(4, "leaf_cell", 1.2),  # out of reach
+        _track(5, "leaf_cell", -0.3, stale=True),
+        _track(6, "leaf_cell", -0.3, 0.2, occluded=True),
+        _track(7, "leaf_cell", -0.15, 0.1),
+    ]
+    no_cables = RobotSite("left", LEFT.base_xyz, ALL - {"cable"})
+    for policy in (ClassPrecedence(), PhysicalCost()):
+        got = _rank(tracks, me=no_cables, policy=policy, holdoffs=h, covered=lambda t: t.id == 7)
+        assert got == []  # 1 blocked, 2 unreachable, 3 no bin, 4 too far, 5 stale, 6 occluded, 7 covered
+    assert _rank(tracks, me=no_cables, holdoffs=h, include_blocked=True, covered=lambda t: t.id == 7) == [1]
+    assert _rank(tracks, me=no_cables, holdoffs=h, now=1.5, covered=lambda t: t.id == 7) == [1]  # expired
+
+
+def test_policies_are_named_and_tuned_by_the_parameter_set():
+    p = CoordinationParams(yield_weight=2.0, crowd_weight=0.5, class_step_m=0.1)
+    pol = policy_named("physical", p)
+    assert (pol.yield_weight, pol.crowd_weight, pol.class_step_m) == (2.0, 0.5, 0.1)
+    assert policy_named("physical", p, class_step_m=0.3).class_step_m == 0.3
+    assert isinstance(policy_named("class", p), ClassPrecedence)
+    with pytest.raises(ValueError, match="class, physical"):
+        policy_named("bogus", p)

@@ -1,0 +1,37 @@
+"""Coordination in whole episodes: the pack that deadlocked the two-robot cell (both robots' pick corridors
+into the cover blocked by the other's home pose) completes through one yield, and an episode that makes no
+progress ends FAILURE with a stall report naming what each robot was doing."""
+
+from pathlib import Path
+
+from bt_disasm.executor import RunOptions, run_episode
+
+DEADLOCK_PACK = Path(__file__).parent / "data" / "wide_tray_deadlock.yaml"
+
+IDLE_TREE = """
+trees:
+  Main:
+    Repeat:
+      name: forever
+      num_success: -1
+      child:
+        WaitSim: {name: dawdle}
+"""
+
+
+def test_the_wide_tray_pack_that_deadlocked_two_robots_completes_through_a_yield():
+    r = run_episode(RunOptions(cell="ur10_x2", pack=str(DEADLOCK_PACK), perception="oracle", seed=0, time_limit_s=300.0))
+    assert r["status"] == "SUCCESS", r["stall"]
+    assert r["removed"] == r["total"] == 23 and r["in_correct_bin"] == 23
+    assert r["collisions"] == 0
+    assert any("yields to" in text for _, text in r["yields"])  # the cycle was broken by one robot parking
+
+
+def test_no_progress_ends_the_episode_with_a_stall_report(tmp_path):
+    tree = tmp_path / "idle.yaml"
+    tree.write_text(IDLE_TREE)
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x1", perception="oracle", time_limit_s=100.0, stall_s=4.0))
+    assert r["status"] == "FAILURE" and r["removed"] == 0
+    assert r["stall"] is not None and 4.0 <= r["stall"]["t"] < 4.2
+    assert r["stall"]["message"].startswith("nothing removed for 4 s")
+    assert "dawdle" in r["stall"]["message"]  # where the tree stood
