@@ -41,6 +41,7 @@ def _run(args: argparse.Namespace) -> int:
         velocity_scaling=args.velocity_scaling,
         acceleration_scaling=args.acceleration_scaling,
         time_limit_s=args.time_limit,
+        stall_s=args.stall_after,
         rrd=None if args.no_rrd else Path(args.rrd),
         gui=args.gui,
     )
@@ -107,6 +108,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--velocity-scaling", type=float, default=None)
     run.add_argument("--acceleration-scaling", type=float, default=None)
     run.add_argument("--time-limit", type=float, default=1200.0, help="sim-time limit in seconds")
+    run.add_argument("--stall-after", type=float, default=None, metavar="S", help="end the run (FAILURE, with a stall report) when nothing was removed for S sim seconds (default: the cell's coordination.stall_s, 60)")
     run.add_argument("--report", default="runs/latest.json")
     run.add_argument("--rrd", default="runs/latest.rrd")
     run.add_argument("--no-rrd", action="store_true", help="do not record")

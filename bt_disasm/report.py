@@ -66,3 +66,8 @@ def print_report(report: dict, console: Console | None = None) -> None:
     console = console or Console()
     console.print(object_table(report))
     console.print(summary_table(report))
+    if report.get("stall"):
+        console.print(f"STALL at t={report['stall']['t']:.1f} s: {report['stall']['message']}", style="red", markup=False)
+    yields = [text for _, text in report.get("yields", []) if " yields to " in text]
+    if yields:
+        console.print(f"{len(yields)} yield(s) resolved waits: " + "; ".join(yields[:3]) + (" ..." if len(yields) > 3 else ""), markup=False)
