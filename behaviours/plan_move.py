@@ -44,6 +44,7 @@ class PlanMove(DisasmBehaviour):
         self._detour_until = self.now + p.detour_wait_s
         self._corridor = None
         self._replan = False  # the committed segment is an escape lift: plan the move itself after it
+        self._last_plan = None  # (situation, goal_q, trajectory): a retry in the same situation reuses the plan
         if self.get_input("goal") == "pregrasp":
             self.sv.motion.scene.release(self.robot)
 
@@ -122,10 +123,18 @@ class PlanMove(DisasmBehaviour):
             segment = motion.commit(robot, motion.cartesian(robot, [T], frozenset(), "escape", check_held=False), "escape")
             self._replan = True
             return segment
-        goal_q = self._goal_q(goal)
-        if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
-            return None
-        traj = motion.plan_to(robot, goal_q, goal, planner=self.get_input("planner") or None)
+        # a retry (after a conflict with the others' commitments or a detour wait) in the same situation as the
+        # last attempt (same start, same rests of the others, same scene) plans the same: reuse that plan and
+        # only check its timing again
+        situation = (motion.scene.version, motion.start_q(robot).tobytes(), *(q.tobytes() for q in motion.others_rest(robot).values()))
+        if self._last_plan is not None and self._last_plan[0] == situation:
+            goal_q, traj = self._last_plan[1], self._last_plan[2]
+        else:
+            goal_q = self._goal_q(goal)
+            if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
+                return None
+            traj = motion.plan_to(robot, goal_q, goal, planner=self.get_input("planner") or None)
+            self._last_plan = (situation, goal_q, traj)
         if self.now < self._detour_until and motion.others_rest(robot):
             pick.check_detour(motion, robot, goal, goal_q, traj.duration, self.params.detour_ratio, self.params.detour_slack_s)
         segment = motion.commit(robot, traj, goal)

@@ -317,7 +317,7 @@ class MotionService:
         margin = self.opts.robot_margin
         for k, t in enumerate(ts):
             qs = {robot: mine[k], **{n: v[k] for n, v in theirs.items()}}
-            if self.scene.min_robot_distance(qs, margin) < margin - 1e-9:
+            if self.scene.min_robot_distance(qs, margin, focus=robot) < margin - 1e-9:
                 return float(t)
         return None
 

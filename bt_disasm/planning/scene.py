@@ -61,6 +61,7 @@ class PlanningScene:
         self.static_body = create_static_boxes(c, fixtures)
         self._filter(self.static_body, GROUP_STATIC, GROUP_ROBOT | GROUP_HELD)
         self.arms: dict[str, _Arm] = {}
+        self._aabb_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # body -> (link AABBs, whole AABB) while it stays put
         self.held: dict[str, tuple[int, np.ndarray]] = {}  # robot -> (body, T_tool_obj)
         self._held_touching: dict[str, set[int]] = {}  # robot -> its links the held object may touch
         self._q: dict[str, np.ndarray] = {}
@@ -80,6 +81,7 @@ class PlanningScene:
         self._claim_args: dict[str, tuple] = {}
         self._track_sig: dict[int, tuple] = {}
         self.checks = 0
+        self.version = 0  # bumps whenever tracks, held objects or claims change (a plan made before may be stale)
 
     # ------------------------------------------------------------ set-up helpers
     def _filter(self, body: int, group: int, mask: int) -> None:
@@ -103,10 +105,19 @@ class PlanningScene:
         p.resetJointStatesMultiDof(arm.body, _JOINTS, [[float(v)] for v in q], physicsClientId=self.client)
 
     # ------------------------------------------------------------ world state
-    def set_q(self, robot: str, q) -> None:
+    def set_q(self, robot: str, q, force: bool = False) -> None:
+        """Pose ``robot`` (and what it holds) at ``q``; a robot already there is left as it is (the others'
+        rests are set for every check of a query: most of the time they have not moved)."""
         arm = self.arms[robot]
+        q = np.asarray(q, dtype=float)
+        last = self._q.get(robot)
+        if not force and last is not None and np.array_equal(last, q):
+            return
         self._set_joints(arm, q)
-        self._q[robot] = np.asarray(q, dtype=float)
+        self._q[robot] = q.copy()
+        self._aabb_cache.pop(arm.body, None)
+        if robot in self.held:
+            self._aabb_cache.pop(self.held[robot][0], None)
         if robot in self.held:
             body, T_rel = self.held[robot]
             T = arm.kin.tool_pose(q) @ T_rel
@@ -120,9 +131,11 @@ class PlanningScene:
             if tid not in want or self._track_sig[tid] != self._sig(want[tid]):
                 p.removeBody(self.track_bodies.pop(tid), physicsClientId=c)
                 del self._track_sig[tid]
+                self._bump()
         for tid, t in want.items():
             if tid in self.track_bodies:
                 continue
+            self._bump()
             cx, cy, sx, sy, yaw = t.footprint
             h = max(0.004, t.top_z - self.floor_z)
             half = [sx / 2, sy / 2, h / 2]
@@ -150,7 +163,8 @@ class PlanningScene:
         T_obj[:3, :3] = rot_z(yaw)
         T_obj[:3, 3] = [cx, cy, track.top_z - 0.004 - HELD_DEPTH_M / 2]
         self.held[robot] = (body, np.linalg.inv(T_tool) @ T_obj)
-        self.set_q(robot, q_now)
+        self._bump()
+        self.set_q(robot, q_now, force=True)
         # the held object may touch the cup and what touches it at the grasp; any other link of its own
         # arm must stay clear of it (a big cover swung through the forearm would be torn off the cup)
         arm = self.arms[robot]
@@ -164,6 +178,7 @@ class PlanningScene:
         self._held_touching.pop(robot, None)
         if h is not None:
             p.removeBody(h[0], physicsClientId=self.client)
+            self._bump()
 
     def _bodies(self, robot: str) -> list[int]:
         """The robot's arm and what it holds."""
@@ -202,15 +217,21 @@ class PlanningScene:
             bodies.append(box)
         self.claims[robot] = bodies
         self._claim_args[robot] = (qs, column)
+        for b in bodies:
+            self._aabb_cache.pop(b, None)
+        self._bump()
 
     def release(self, robot: str) -> None:
         """Give the corridor back (the ghosts are parked out of the way)."""
+        for b in self.claims.get(robot, []):
+            self._aabb_cache.pop(b, None)
         for g in self._ghost_arms.get(robot, []):
             p.resetBasePositionAndOrientation(g, [0.0, 0.0, -50.0], [0, 0, 0, 1], physicsClientId=self.client)
         box = self._claim_boxes.pop(robot, None)
         if box is not None:
             p.removeBody(box, physicsClientId=self.client)
-        self.claims.pop(robot, None)
+        if self.claims.pop(robot, None) is not None:
+            self._bump()
         self._claim_args.pop(robot, None)
 
     def claim_blocked(self, robot: str, qs: list[np.ndarray], column: tuple | None, others: dict[str, np.ndarray], margin: float) -> bool:
@@ -224,13 +245,14 @@ class PlanningScene:
         """The others whose rest (and what they hold) or claimed corridor this corridor would come within
         ``margin`` of (``first_only``: stop at the first)."""
         mine = self._claim_args.get(robot)
+        version = self.version  # a trial claim, given back: nothing changed
         self.claim(robot, qs, column)
         out: set[str] = set()
         try:
             for n, oq in others.items():
                 self.set_q(n, oq)
                 theirs = self._bodies(n) + self.claims.get(n, [])
-                if any(p.getClosestPoints(g, b, margin, physicsClientId=self.client) for g in self.claims[robot] for b in theirs):
+                if any(self._near(g, b, margin) for g in self.claims[robot] for b in theirs):
                     out.add(n)
                     if first_only:
                         break
@@ -239,6 +261,7 @@ class PlanningScene:
             self.release(robot)
             if mine is not None:
                 self.claim(robot, *mine)
+            self.version = version
 
     # ------------------------------------------------------------ queries
     def state_valid(
@@ -293,13 +316,13 @@ class PlanningScene:
             # the same margin as the time-sampled check (min_robot_distance): arms and what they hold
             for n in others:
                 theirs = self._bodies(n)
-                if any(p.getClosestPoints(b, ob, robot_margin, physicsClientId=c) for b in bodies for ob in theirs):
+                if any(self._near(b, ob, robot_margin) for b in bodies for ob in theirs):
                     return False
         if others and claims:
             gap = max(robot_margin, self.clearance)
             for n in others:
                 for g in self.claims.get(n, []):
-                    if any(p.getClosestPoints(b, g, gap, physicsClientId=c) for b in bodies):
+                    if any(self._near(b, g, gap) for b in bodies):
                         return False
         return True
 
@@ -322,16 +345,49 @@ class PlanningScene:
         for n, oq in others.items():
             self.set_q(n, oq)
             theirs = self._bodies(n) + self.claims.get(n, [])
-            if any(p.getClosestPoints(b, ob, gap, physicsClientId=c) for b in mine for ob in theirs):
+            if any(self._near(b, ob, gap) for b in mine for ob in theirs):
                 out.add(n)
         return frozenset(out)
+
+    def _bump(self) -> None:
+        """Tracks, held objects or claims changed: plans made before may be stale, and body ids may be reused."""
+        self.version += 1
+        self._aabb_cache.clear()
+
+    def _link_aabbs(self, body: int) -> tuple[np.ndarray, np.ndarray]:
+        """(L, 2, 3) world AABBs of every link of ``body``, base included, and their union (2, 3); kept until
+        the body moves (set_q, claim, release drop it)."""
+        hit = self._aabb_cache.get(body)
+        if hit is not None:
+            return hit
+        c = self.client
+        n = p.getNumJoints(body, physicsClientId=c)
+        links = np.array([p.getAABB(body, li, physicsClientId=c) for li in range(-1, n)])
+        whole = np.array([links[:, 0].min(axis=0), links[:, 1].max(axis=0)])
+        self._aabb_cache[body] = (links, whole)
+        return links, whole
+
+    def _aabbs_within(self, a: int, b: int, dist: float) -> bool:
+        """Could any link of ``a`` come within ``dist`` of any link of ``b``? (AABBs grown by ``dist``: a cheap
+        test that lets most far-apart pairs skip the exact query.)"""
+        (A, wa), (B, wb) = self._link_aabbs(a), self._link_aabbs(b)
+        if np.any(wa[0] - dist > wb[1]) or np.any(wb[0] - dist > wa[1]):
+            return False
+        lo_ok = A[:, None, 0, :] - dist <= B[None, :, 1, :]
+        hi_ok = B[None, :, 0, :] - dist <= A[:, None, 1, :]
+        return bool(np.any(np.all(lo_ok & hi_ok, axis=-1)))
+
+    def _near(self, a: int, b: int, dist: float) -> bool:
+        """Do bodies ``a`` and ``b`` come within ``dist`` of each other?"""
+        return self._aabbs_within(a, b, dist) and bool(p.getClosestPoints(a, b, dist, physicsClientId=self.client))
 
     def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> bool:
         # PyBullet keeps stale contact points between detections: ask the pair once more.
         return bool(p.getClosestPoints(a, b, limit, linkIndexA=la, linkIndexB=lb, physicsClientId=self.client))
 
-    def min_robot_distance(self, qs: dict[str, np.ndarray], margin: float) -> float:
-        """Smallest distance between any two robots (with held objects) at ``qs``, capped at ``margin``."""
+    def min_robot_distance(self, qs: dict[str, np.ndarray], margin: float, focus: str | None = None) -> float:
+        """Smallest distance between any two robots (with held objects) at ``qs``, capped at ``margin``
+        (``focus``: only the pairs that include that robot)."""
         c = self.client
         for n, q in qs.items():
             self.set_q(n, q)
@@ -340,9 +396,13 @@ class PlanningScene:
         for i, a in enumerate(names):
             ba = self._bodies(a)
             for bname in names[i + 1 :]:
+                if focus is not None and focus not in (a, bname):
+                    continue
                 bb = self._bodies(bname)
                 for x in ba:
                     for y in bb:
+                        if not self._aabbs_within(x, y, best):
+                            continue
                         for pt in p.getClosestPoints(x, y, best, physicsClientId=c):
                             best = min(best, pt[8])
         return best
