@@ -69,6 +69,25 @@ def test_recording_reads_back(episode):
     del stream
 
 
+def _texts(rrd, entity: str) -> list[str]:
+    out = []
+    for ch in RrdReader(str(rrd)).stream().filter(content=entity, has_timeline="sim_time"):
+        rb = ch.to_record_batch()
+        col = [c for c in rb.schema.names if c.endswith("TextLog:text")][0]
+        for x in rb.column(col).to_pylist():
+            out += [str(v) for v in (x if isinstance(x, list) else [x])]
+    return out
+
+
+def test_the_recording_shows_who_reads_and_writes_the_object_list(episode):
+    _, _, rrd = episode
+    texts = _texts(rrd, "/log/blackboard")
+    declared = [t for t in texts if t.startswith("/objects: written by")]
+    assert declared and all(n in declared[0] for n in ("perceive", "reserve", "grasp", "drop"))
+    assert any(t.startswith("/objects: read by") and "rank" in t for t in texts)
+    assert any("ur10_2" in t and "perceive writes /objects" in t for t in texts)  # each write, as it happens
+
+
 def test_objects_end_inside_their_bins(episode):
     _, r, _ = episode
     bins = {o["class"] for o in r["objects"]}

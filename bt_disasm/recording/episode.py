@@ -10,11 +10,17 @@ import json
 from pathlib import Path
 
 import numpy as np
+import py_trees
 
+from bt_disasm.behaviours.base import OBJECTS_KEY
 from bt_disasm.sim.kinematics import quat_from_matrix
 from bt_disasm.sim.urdf import LINK_SHAPES
 
 from .recorder import CameraFrame, Detection2D, Geometry, Recorder
+
+
+BLACKBOARD_LOG = "log/blackboard"
+COORDINATION_LOG = "log/coordination"
 
 
 def _rgb(c) -> tuple[int, int, int]:
@@ -58,7 +64,19 @@ class EpisodeRecorder:
         self._n_events = 0
         self._n_res = 0
         self._n_paths = 0
+        self._n_decisions = 0
         self._robot_bodies = [r.body for r in w.robots.values()]
+        # who may read and write the shared object list (py_trees' blackboard metadata), then every write as it
+        # happens (its activity stream)
+        bb = py_trees.blackboard.Blackboard
+        meta = bb.metadata.get(OBJECTS_KEY)
+        if meta is not None:
+            names = lambda ids: sorted({bb.clients.get(i, "?").removesuffix(".objects") for i in ids})  # noqa: E731
+            readers, writers = names(meta.read), names(meta.write)
+            self.rec.log_event(0, 0.0, f"{OBJECTS_KEY}: written by {len(writers)} nodes: {', '.join(writers)}", "INFO", entity=BLACKBOARD_LOG)
+            self.rec.log_event(0, 0.0, f"{OBJECTS_KEY}: read by {len(readers)} nodes: {', '.join(readers)}", "INFO", entity=BLACKBOARD_LOG)
+        if bb.activity_stream is None:
+            bb.enable_activity_stream(maximum_size=100000)
 
     def _node_path(self, node) -> str:
         return node.name.removeprefix("robots.").replace(".", "/")
@@ -109,6 +127,18 @@ class EpisodeRecorder:
         for tt, lvl, txt in sv.events[self._n_events :]:
             rec.log_event(tick, t, txt, lvl)
         self._n_events = len(sv.events)
+        stream = py_trees.blackboard.Blackboard.activity_stream
+        if stream is not None:
+            writers = dict.fromkeys(
+                i.client_name.removesuffix(".objects") for i in stream.data if i.key == OBJECTS_KEY and i.activity_type in (py_trees.blackboard.ActivityType.WRITE, "WRITE")
+            )
+            for who in writers:
+                rec.log_event(tick, t, f"{who} writes {OBJECTS_KEY}", "DEBUG", entity=BLACKBOARD_LOG)
+            stream.clear()
+        decisions = sv.coordinator.history
+        for tt, txt in decisions[self._n_decisions :]:
+            rec.log_event(tick, t, txt, "INFO", entity=COORDINATION_LOG)
+        self._n_decisions = len(decisions)
         for tt, txt in sv.reservations.events[self._n_res :]:
             rec.log_event(tick, t, txt, "INFO", entity="log/reservations")
         self._n_res = len(sv.reservations.events)
