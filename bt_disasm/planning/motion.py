@@ -298,7 +298,8 @@ class MotionService:
                 if conflict is None:
                     break
                 if start > horizon + traj.duration + 1.0 or delay > self.opts.max_delay_s:
-                    raise ConflictError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s", frozenset(others))
+                    t_c, who = conflict
+                    raise ConflictError(f"{robot}: {label}: no conflict-free start within {delay:.1f} s ({who} in the way)", frozenset([who]))
                 delay += self.opts.delay_step_s
             self.stats.delays_s.append(delay)
             t0 = t0 + delay
@@ -310,7 +311,9 @@ class MotionService:
         self.planned_paths.append((robot, now, tips))
         return seg
 
-    def _first_conflict(self, robot, traj, start, end, others) -> float | None:
+    def _first_conflict(self, robot, traj, start, end, others) -> tuple[float, str] | None:
+        """The first sampled time ``robot`` on ``traj`` (from ``start``) comes within the margin of another
+        robot's commitments, and that robot; None if it never does."""
         ts = np.arange(start, end, self.opts.check_dt_s)
         mine = traj.sample_many(np.clip(ts - start, 0.0, traj.duration))
         theirs = {n: c.q_many(ts) for n, c in others.items()}
@@ -318,7 +321,8 @@ class MotionService:
         for k, t in enumerate(ts):
             qs = {robot: mine[k], **{n: v[k] for n, v in theirs.items()}}
             if self.scene.min_robot_distance(qs, margin, focus=robot) < margin - 1e-9:
-                return float(t)
+                near = {n: self.scene.min_robot_distance({robot: mine[k], n: theirs[n][k]}, margin) for n in theirs}
+                return float(t), min(near, key=near.get)
         return None
 
 

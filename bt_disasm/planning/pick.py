@@ -101,7 +101,6 @@ def check_detour(motion, robot: str, goal: str, goal_q: np.ndarray, duration: fl
         return
     direct = motion.direct_duration(robot, free_q)
     if direct is not None and duration > ratio * direct + slack_s:
-        raise ConflictError(
-            f"{robot}: {goal}: the way round another robot takes {duration:.1f} s, the straight move {direct:.1f} s",
-            blockers=frozenset(motion.others_rest(robot)),
-        )
+        # no wait-for edge: this wait is bounded (the caller stops checking after its detour wait) and any of
+        # the others may be the one in the way
+        raise ConflictError(f"{robot}: {goal}: the way round another robot takes {duration:.1f} s, the straight move {direct:.1f} s")
