@@ -95,7 +95,9 @@ class WaitForGraph:
         A waiter counts once it has waited ``bound_s``. Rule, in the cell's robot ``order`` (earlier robots have
         priority, so the same situation always resolves the same way):
         - a cycle of robots all at rest: its member of lowest priority that can yield;
-        - a chain of waits ending in a robot at rest that waits on nobody (idle): that robot;
+        - a robot it waits on that is itself at rest (idle, or waiting in turn): that robot (of several, the
+          one of lowest priority);
+        - else a chain of waits ending in a robot at rest that waits on nobody (idle): that robot;
         robots still moving are waited for (their motion ends), and so is a wait that involves a robot already
         ``yielding`` (it is being resolved)."""
         rank = {n: i for i, n in enumerate(order)}
@@ -114,8 +116,15 @@ class WaitForGraph:
                 i = cycle.index(yielder)
                 waiting_on_it = cycle[i - 1]  # the member whose wait it is in
                 return yielder, waiting_on_it, "cycle " + " -> ".join(cycle + [cycle[0]])
+            if any(b in yielding for b in self.blockers(waiter)):
+                continue
+            direct = [b for b in self.blockers(waiter) if b in at_rest and b in can_yield]
+            if direct:
+                yielder = max(direct, key=lambda n: rank.get(n, len(rank)))
+                state = "waits on others itself" if self.waiting(yielder) else "waits on nobody"
+                return yielder, waiter, f"{waiter} waits on {yielder}, which is at rest and {state}"
             sinks = self.sinks_from(waiter)
-            if any(s in yielding for s in sinks) or any(b in yielding for b in self.blockers(waiter)):
+            if any(s in yielding for s in sinks):
                 continue
             for sink in sinks:
                 if sink in at_rest and sink in can_yield:

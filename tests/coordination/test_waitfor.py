@@ -49,10 +49,15 @@ def test_a_blocker_that_is_moving_is_waited_for():
     assert g.resolve(9.0, 1.5, {"r1", "r2"}, {"r1", "r2"}, ORDER)[:2] == ("r2", "r1")  # r2 idle: it yields
 
 
-def test_a_chain_of_waits_ends_at_the_idle_robot():
+def test_a_blocker_at_rest_yields_even_when_it_waits_itself():
+    g = _graph(("r1", "r2"), ("r2", "r3"))
+    assert g.resolve(9.0, 1.5, {"r1", "r2"}, set(ORDER), ORDER)[0] == "r2"  # r3 moves; r2 just stands there
+
+
+def test_a_chain_of_waits_ends_at_the_idle_robot_when_the_blocker_cannot_move():
     g = _graph(("r1", "r2"), ("r2", "r3"))
     assert g.sinks_from("r1") == ["r3"]
-    assert g.resolve(9.0, 1.5, {"r1", "r2", "r3"}, set(ORDER), ORDER)[0] == "r3"
+    assert g.resolve(9.0, 1.5, {"r1", "r2", "r3"}, {"r1", "r3"}, ORDER)[0] == "r3"  # r2 holds an object
 
 
 def test_a_wait_involving_a_robot_already_yielding_is_not_resolved_twice():
