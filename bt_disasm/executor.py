@@ -223,11 +223,19 @@ class Episode:
             self.services.log("INFO", f"coordinator: {text}")
 
     def _tips(self, workers: dict) -> dict[str, str]:
-        """Where each robot's tree stands: its deepest running node and what that node says."""
+        """Where each robot's tree stands: its deepest running node and what that node says, what it holds, and
+        its last warning."""
         out = {}
         for n, root in workers.items():
             tip = root.tip()
-            out[n] = f"{tip.name}: {tip.feedback_message}" if tip is not None else str(root.status.value)
+            text = f"{tip.name}: {tip.feedback_message}" if tip is not None else str(root.status.value)
+            held = self.services.grippers[n].held
+            if held is not None:
+                text += f"; holding {held}"
+            warns = [t for _, lvl, t in self.services.events if lvl == "WARN" and t.startswith(f"{n}/")]
+            if warns:
+                text += f"; last warning: {warns[-1].split(': ', 1)[-1]}"
+            out[n] = text
         return out
 
     def _link_points(self, robot: str) -> np.ndarray:

@@ -26,6 +26,9 @@ from .scene import PlanningScene
 from .trajectory import Trajectory, time_parameterize, time_parameterize_blended
 
 
+FAILED_BACKOFF_S, FAILED_BACKOFF_MAX_S = 0.5, 8.0
+
+
 @dataclass
 class MotionOptions:
     planner: PlannerOptions = field(default_factory=PlannerOptions)
@@ -127,6 +130,8 @@ class MotionService:
         self._query = 0
         self.planned_paths: list[tuple[str, float, np.ndarray]] = []  # robot, time, tool path (for the recording)
         self.on_commit = None  # called (robot, time) after every commitment: the coordinator hears it moves again
+        # failed queries by situation: (failures, sim time before which the same query fails at once)
+        self._failed: dict[tuple, tuple[int, float]] = {}
 
     # ------------------------------------------------------------------ helpers
     def controller(self, robot: str):
@@ -222,6 +227,13 @@ class MotionService:
         others = self.others_rest(robot)
         start = self.start_q(robot)
         margin = self.opts.robot_margin
+        # a query that just used up its budget in the same situation (same start, goal, rests and scene) would
+        # most likely again: it fails at once until a back-off in sim time (doubling per failure, up to
+        # FAILED_BACKOFF_MAX_S) has passed, so a tree that retries it every tick does not burn a core on it
+        situation = (robot, np.round(goal_q, 6).tobytes(), start.tobytes(), self.scene.version, planner, *(q.tobytes() for q in others.values()))
+        failures, until = self._failed.get(situation, (0, -math.inf))
+        if self.world.time < until:
+            raise MotionError(f"{robot}: {label}: no path ({failures} failed queries in this situation; next try at t={until:.1f} s)")
 
         def valid(q) -> bool:
             # the way there may pass through another robot's claimed corridor (its descent and lift, not
@@ -238,7 +250,10 @@ class MotionService:
         self.stats.validity_checks += res.validity_checks
         if not res.ok:
             self.stats.failures += 1
+            backoff = min(FAILED_BACKOFF_S * 2**failures, FAILED_BACKOFF_MAX_S)
+            self._failed[situation] = (failures + 1, self.world.time + backoff)
             raise MotionError(f"{robot}: {label}: {res.message}")
+        self._failed.pop(situation, None)
         traj = time_parameterize(res.path, self.opts.vmax, self.opts.amax, method="trapezoid")
         if self.opts.blend_corners and len(res.path) > 2:
             # a way round an obstacle has corners: through them without stopping, if the spline is free too
