@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import pybullet as p
+from bt_disasm.sim._pybullet import p
 
 PENETRATION_M = 0.001
 SEPARATION_CAP_M = 0.3  # separations above this are reported as this (closest-point queries are bounded)

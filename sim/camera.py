@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as p
+from bt_disasm.sim._pybullet import p
 
 from bt_disasm.config import CameraConfig
 

@@ -7,7 +7,7 @@ the way is visible to the contact monitor, and on release it falls into the bin 
 from __future__ import annotations
 
 import numpy as np
-import pybullet as p
+from bt_disasm.sim._pybullet import p
 
 from .kinematics import matrix_from_quat, quat_from_matrix
 from .world import World

@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet as p
+from bt_disasm.sim._pybullet import p
 
 from bt_disasm.config import CellConfig, ObjectSpec, PackConfig
 from bt_disasm.resources import asset_path

@@ -22,7 +22,7 @@ def _rgb(c) -> tuple[int, int, int]:
 
 
 def _shape_geometry(s) -> Geometry:
-    import pybullet as p
+    from bt_disasm.sim._pybullet import p
 
     q = p.getQuaternionFromEuler(s.rpy)
     return Geometry(kind=s.kind, size=tuple(s.size), position=tuple(s.xyz), quaternion_xyzw=tuple(q), color=_rgb(s.rgba))

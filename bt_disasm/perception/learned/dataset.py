@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Callable, Iterator
 
 import numpy as np
-import pybullet as p
+from bt_disasm.sim._pybullet import p
 
 from bt_disasm.config import CameraConfig, CellConfig, ObjectSpec, PackConfig, load_cell, load_pack
 from bt_disasm.sim.kinematics import matrix_from_quat, pose_matrix, quat_from_matrix, rot_z, tool_down_rotation
