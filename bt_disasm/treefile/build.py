@@ -7,7 +7,6 @@ remapping, recursive build, duplicate-name check), so a YAML tree behaves precis
 
 from __future__ import annotations
 
-import copy
 import os
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping, Sequence
@@ -17,11 +16,12 @@ import py_trees
 from py_trees.parsers.behaviour_tree_xml import build_bt_index, build_subtree_remapping, build_tree_from_xml
 from py_trees.ports_utils import NOOP_LOGGER, PortsLogger
 
+from .btcpp import ExportError, export_root, lower_for_build
 from .diagnostics import Diagnostic, TreeFileError
 from .document import TreeDocument
 from .parameters import apply_overrides
 from .reader import parse_tree_file
-from .validate import validate
+from .validate import tree_keys, validate, with_builtins
 
 
 def build_tree(
@@ -41,15 +41,16 @@ def build_tree(
     logger = logger or NOOP_LOGGER
     main_id = doc.main_tree_id
     assert main_id is not None  # validate() reports a missing main tree
-    bt_index = build_bt_index(doc.root)
+    where = doc.location(doc.trees[main_id])
+    trees = doc.trees
+    bt_index = build_bt_index(lower_for_build(doc.root, lambda tree_id: tree_keys(trees[tree_id])))
     bt_elem = bt_index[main_id]
-    where = doc.location(bt_elem)
     try:
         remapping_table = build_subtree_remapping(bt_elem, bt_index, {}, "/", logger)
         tree = build_tree_from_xml(
             bt_elem,
             remapping_table=remapping_table,
-            node_registry=dict(registry),
+            node_registry=with_builtins(registry),
             bt_index=bt_index,
             logger=logger,
             subtree_namespace="/",
@@ -77,14 +78,25 @@ def load_tree(
     return build_tree(parse_tree_file(path, robots, search_paths), registry, logger, overrides)
 
 
-def to_xml(doc: TreeDocument) -> str:
-    """The document as pretty BehaviorTree.CPP v4 XML (includes inlined, PerRobot expanded).
+def btcpp_root(doc: TreeDocument) -> ET.Element:
+    """The document's ``<root>`` in BehaviorTree.CPP v4's own vocabulary (py_trees' names rewritten).
 
-    Raises :class:`TreeFileError` if the file had nodes that could not be read, since there is then
-    no faithful XML for it.
+    Raises :class:`TreeFileError` if the file had nodes that could not be read, or a node has no faithful
+    BT.CPP spelling.
     """
     if doc.diagnostics:
         raise TreeFileError(doc.diagnostics)
-    root = copy.deepcopy(doc.root)
+    try:
+        return export_root(doc.root)
+    except ExportError as e:
+        raise TreeFileError([Diagnostic.at(doc.location(e.elem), str(e))]) from None
+
+
+def to_xml(doc: TreeDocument) -> str:
+    """The document as pretty BehaviorTree.CPP v4 XML (includes inlined, PerRobot expanded, BT.CPP's names).
+
+    Raises :class:`TreeFileError` as :func:`btcpp_root` does.
+    """
+    root = btcpp_root(doc)
     ET.indent(root, space="  ")
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"

@@ -1,5 +1,5 @@
-"""Node types every tree file may use besides the disassembly behaviours: a sim-time timeout and
-blackboard conditions written as data.
+"""Node types every tree file may use besides the disassembly behaviours: a sim-time timeout, blackboard
+conditions written as data, and BehaviorTree.CPP's built-in nodes (:mod:`.btcpp`).
 
 Why here and not in py_trees: py_trees' ``Timeout`` reads the wall clock, which in a simulation that
 runs faster (or slower) than real time fires at the wrong moment; and py_trees' blackboard checks take
@@ -157,4 +157,6 @@ class Compare(PortsMixin, py_trees.behaviour.Behaviour):
         return Status.SUCCESS if holds else Status.FAILURE
 
 
-BUILTIN_NODES: dict[str, type] = {"SimTimeout": SimTimeout, "Compare": Compare}
+from .btcpp import BTCPP_NODES  # noqa: E402  (BT.CPP's built-ins: part of the file format, like these)
+
+BUILTIN_NODES: dict[str, type] = {"SimTimeout": SimTimeout, "Compare": Compare, **BTCPP_NODES}

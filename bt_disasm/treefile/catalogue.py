@@ -17,6 +17,7 @@ from typing import Any
 import py_trees
 from py_trees.parsers.behaviour_tree_xml import DECORATOR_NODES
 
+from .btcpp import model_skips
 from .document import BTCPP_FORMAT
 from .nodes import NodeKind, classify, constructor_params, takes_python_object, type_name
 
@@ -162,10 +163,11 @@ def format_text(nodes: Iterable[NodeDoc]) -> str:
 
 
 def model_element(nodes: Iterable[NodeDoc]) -> ET.Element:
-    """``<TreeNodesModel>`` (BehaviorTree.CPP v4 / Groot2) for *nodes*; SubTree and PerRobot are left out."""
+    """``<TreeNodesModel>`` (BehaviorTree.CPP v4 / Groot2) for *nodes*: the custom ones only, as BT.CPP's
+    ``writeTreeNodesModelXML`` writes it (BT.CPP's built-ins, SubTree and PerRobot are left out)."""
     model = ET.Element("TreeNodesModel")
     for node in nodes:
-        if node.kind == "subtree":
+        if node.kind == "subtree" or model_skips(node.tag):
             continue
         elem = ET.SubElement(model, MODEL_TAGS[node.kind], {"ID": node.tag})
         for p in node.ports:
@@ -180,6 +182,23 @@ def model_element(nodes: Iterable[NodeDoc]) -> ET.Element:
     return model
 
 
+def subtree_models(root: ET.Element) -> list[ET.Element]:
+    """``<SubTree ID=...>`` model entries for the trees of *root* whose ports have non-empty defaults.
+
+    BT.CPP reads a tree's port defaults from these (it ignores attributes of ``<BehaviorTree>``); a port
+    declared without a default would be mandatory there, so ports whose default is empty are left out.
+    """
+    out = []
+    for bt in root.findall("BehaviorTree"):
+        ports = {k: v for k, v in bt.attrib.items() if k != "ID" and not k.startswith("_") and v != ""}
+        if ports:
+            elem = ET.Element("SubTree", {"ID": bt.get("ID", "")})
+            for name, default in ports.items():
+                ET.SubElement(elem, "input_port", {"name": name, "default": default})
+            out.append(elem)
+    return out
+
+
 def format_xml(nodes: Iterable[NodeDoc]) -> str:
     """A complete BT.CPP v4 file holding only the node model (Groot2: import it as a node palette)."""
     root = ET.Element("root", {"BTCPP_format": BTCPP_FORMAT})
@@ -188,4 +207,4 @@ def format_xml(nodes: Iterable[NodeDoc]) -> str:
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 
 
-__all__ = ["NodeDoc", "PortDoc", "catalogue", "format_text", "format_xml", "model_element"]
+__all__ = ["NodeDoc", "PortDoc", "catalogue", "format_text", "format_xml", "model_element", "subtree_models"]

@@ -163,17 +163,17 @@ def _validate(args: argparse.Namespace) -> int:
 
 # -- show ----------------------------------------------------------------------------------------------
 def export_xml(doc: Any, registry: dict[str, Any], with_model: bool = True) -> str:
-    """The document as BT.CPP v4 XML, with a ``<TreeNodesModel>`` of the node types it uses (for Groot2)."""
-    from .build import to_xml
-    from .catalogue import catalogue, model_element
+    """The document as BT.CPP v4 XML, with a ``<TreeNodesModel>`` of the custom node types it uses (Groot2 and
+    BT.CPP need it for nodes they do not know) and of its trees' port defaults."""
+    from .build import btcpp_root
+    from .catalogue import catalogue, model_element, subtree_models
 
-    text = to_xml(doc)
-    if not with_model:
-        return text
-    root = ET.fromstring(text.split("\n", 1)[1])
-    used = {e.tag for e in doc.root.iter()}
-    model = model_element([n for n in catalogue(registry) if n.tag in used])
-    root.append(model)
+    root = btcpp_root(doc)
+    if with_model:
+        used = {e.tag for e in root.iter()}
+        model = model_element([n for n in catalogue(registry) if n.tag in used])
+        model.extend(subtree_models(root))
+        root.append(model)
     ET.indent(root, space="  ")
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
 

@@ -15,6 +15,8 @@ from typing import Any
 from py_trees.parsers.behaviour_tree_xml import is_key
 from py_trees.ports import CONST_PREFIX, DOT_REPLACEMENT
 
+from .btcpp import AUTOREMAP, BTCPP_BUILTINS, METADATA_ATTRIBUTES, SCRIPT_ATTRIBUTES
+from .builtin_nodes import BUILTIN_NODES
 from .diagnostics import Diagnostic, Location, did_you_mean, sorted_diagnostics
 from .document import MAIN_TREE_ATTR, TreeDocument
 from .nodes import (
@@ -36,7 +38,35 @@ SUBTREE_NAME_RE = re.compile(r"^[A-Za-z0-9_\-]+$")
 
 def validate(doc: TreeDocument, registry: Mapping[str, Any]) -> list[Diagnostic]:
     """Return every problem in *doc* (reading problems included), sorted by position; ``[]`` if none."""
-    return _Validator(doc, registry).run()
+    return _Validator(doc, with_builtins(registry)).run()
+
+
+def with_builtins(registry: Mapping[str, Any]) -> dict[str, Any]:
+    """*registry* plus the node types every file may use (BT.CPP's built-ins, SimTimeout, Compare); the
+    registry's own entries win, as in py_trees."""
+    return {**BUILTIN_NODES, **registry}
+
+
+def tree_keys(bt: ET.Element) -> set[str]:
+    """Port names of a ``<BehaviorTree>``: its declared ports plus every ``{key}`` its nodes refer to."""
+    used = {a for a in bt.attrib if a != "ID" and a not in METADATA_ATTRIBUTES}
+    for elem in bt.iter():
+        if elem is bt:
+            continue
+        for value in elem.attrib.values():
+            try:
+                match = is_key(value)
+            except ValueError:
+                continue
+            if match:
+                used.add(match.group(1))
+    return used
+
+
+def _special_attribute_hint(attr: str) -> str:
+    if attr in SCRIPT_ATTRIBUTES:
+        return "BT.CPP's scripted pre/post conditions are not supported (see docs/trees.md)"
+    return ""
 
 
 class _Validator:
@@ -234,7 +264,10 @@ class _Validator:
         if spec.problem:
             self.error(loc, spec.problem)
         elif spec.kind is NodeKind.UNKNOWN:
-            self.error(loc, f"unknown node type '{elem.tag}'",
+            unsupported = elem.tag in BTCPP_BUILTINS
+            self.error(loc, f"{'BT.CPP node' if unsupported else 'unknown node type'} '{elem.tag}'"
+                       + (" is not supported by bt-disasm" if unsupported else ""),
+                       "docs/trees.md lists BT.CPP's nodes and what they map to" if unsupported else
                        did_you_mean(elem.tag, known_tags(self.registry))
                        or "leaves must be in the registry given to the loader")
         elif spec.kind is NodeKind.SUBTREE:
@@ -312,7 +345,7 @@ class _Validator:
         params = {n: p for n, p in constructor_params(cls).items() if n not in inputs and n not in outputs}
         tag = elem.tag
         for attr, value in elem.attrib.items():
-            if attr == "name":
+            if attr == "name" or attr in METADATA_ATTRIBUTES:
                 continue
             loc = self.doc.location(elem, attr)
             kind = self.check_value(value, loc)
@@ -333,8 +366,12 @@ class _Validator:
             else:
                 choices = [*inputs, *outputs, *params, "name"]
                 self.error(loc, f"'{tag}' has no port or argument '{attr}'",
-                           did_you_mean(attr, choices) or f"it has: {', '.join(choices)}")
+                           _special_attribute_hint(attr) or did_you_mean(attr, choices)
+                           or f"it has: {', '.join(choices)}")
         loc = self.doc.location(elem)
+        check = getattr(cls, "check_tree_attributes", None)
+        for attr, message, hint in check(elem) if check is not None else ():
+            self.error(self.doc.location(elem, attr) if attr else loc, message, hint)
         unknown = [a for a in elem.attrib if a not in inputs and a not in outputs and a not in params and a != "name"]
         for port, info in inputs.items():
             if info.required and not info.has_default and not self.doc.source.is_written(elem, port):
@@ -350,12 +387,13 @@ class _Validator:
     def check_composite_attributes(self, elem: ET.Element) -> None:
         allowed = COMPOSITE_ATTRIBUTES[elem.tag.lower()]
         for attr, value in elem.attrib.items():
-            if attr == "name":
+            if attr == "name" or attr in METADATA_ATTRIBUTES:
                 continue
             loc = self.doc.location(elem, attr)
             if attr not in allowed:
                 self.error(loc, f"'{elem.tag}' has no attribute '{attr}'",
-                           did_you_mean(attr, allowed) or f"it takes: name, {', '.join(allowed)}")
+                           _special_attribute_hint(attr) or did_you_mean(attr, allowed)
+                           or f"it takes: name, {', '.join(allowed)}")
             elif attr == "memory" and value.lower() not in ("true", "false"):
                 self.error(loc, f"memory of '{elem.tag}' must be true or false, not '{value}'")
             elif attr == "policy" and value not in PARALLEL_POLICIES:
@@ -369,12 +407,13 @@ class _Validator:
         params = constructor_params(spec.cls)
         tag = elem.tag
         for attr, value in elem.attrib.items():
-            if attr == "name":
+            if attr == "name" or attr in METADATA_ATTRIBUTES:
                 continue
             loc = self.doc.location(elem, attr)
             if attr not in params:
                 self.error(loc, f"'{tag}' has no argument '{attr}'",
-                           did_you_mean(attr, params) or f"it takes: {', '.join(['name', *params])}")
+                           _special_attribute_hint(attr) or did_you_mean(attr, params)
+                           or f"it takes: {', '.join(['name', *params])}")
                 continue
             kind = self.check_value(value, loc)
             if takes_python_object(params[attr].annotation):
@@ -399,7 +438,10 @@ class _Validator:
         loc = self.doc.location(elem)
         tree_id = elem.get("ID")
         for attr, value in elem.attrib.items():
-            if attr not in SUBTREE_OWN_ATTRIBUTES:
+            if attr == AUTOREMAP:
+                if value.lower() not in ("true", "false"):
+                    self.error(self.doc.location(elem, attr), f"{AUTOREMAP} must be true or false, not '{value}'")
+            elif attr not in SUBTREE_OWN_ATTRIBUTES and attr not in METADATA_ATTRIBUTES:
                 self.check_value(value, self.doc.location(elem, attr))
         if not tree_id:
             self.error(loc, "a SubTree needs an ID (the tree to instantiate)")
@@ -410,11 +452,12 @@ class _Validator:
             return
         used = self.used_keys(tree_id)
         for attr in elem.attrib:
-            if attr in SUBTREE_OWN_ATTRIBUTES or attr in used or self.doc.source.is_generated(elem, attr):
+            if (attr in SUBTREE_OWN_ATTRIBUTES or attr in used or self.doc.source.is_generated(elem, attr)
+                    or attr in (AUTOREMAP, *METADATA_ATTRIBUTES)):
                 continue
             hint = did_you_mean(attr, used) or (f"'{tree_id}' uses: {', '.join(sorted(used))}" if used else "")
             if attr.startswith("_"):
-                hint = "BT.CPP special attributes such as _autoremap are not supported by py_trees"
+                hint = _special_attribute_hint(attr) or "of BT.CPP's special attributes, SubTrees take _autoremap"
             self.error(self.doc.location(elem, attr),
                        f"SubTree attribute '{attr}' is not a port of tree '{tree_id}' (not in its _ports, "
                        "and no node in it uses that key)", hint)
@@ -422,17 +465,5 @@ class _Validator:
     def used_keys(self, tree_id: str) -> set[str]:
         """Port names of a tree: its declared `_ports` plus every `{key}` its nodes refer to."""
         if tree_id not in self._used_keys:
-            bt = self.trees[tree_id]
-            used = {a for a in bt.attrib if a != "ID"}
-            for elem in bt.iter():
-                if elem is bt:
-                    continue
-                for value in elem.attrib.values():
-                    try:
-                        match = is_key(value)
-                    except ValueError:
-                        continue
-                    if match:
-                        used.add(match.group(1))
-            self._used_keys[tree_id] = used
+            self._used_keys[tree_id] = tree_keys(self.trees[tree_id])
         return self._used_keys[tree_id]

@@ -133,5 +133,5 @@ def test_coerce_like():
 
 
 def test_builtin_nodes_are_ports_classes():
-    assert set(BUILTIN_NODES) == {"SimTimeout", "Compare"}
+    assert {"SimTimeout", "Compare", "ReactiveSequence", "RetryUntilSuccessful", "Parallel"} <= set(BUILTIN_NODES)
     assert Compare.BT_NODE_KIND == "Condition"

@@ -112,7 +112,9 @@ def test_show_xml_loads_in_py_trees_own_parser_and_carries_a_node_model(tmp_path
     assert code == 0, err
     root = ET.parse(out_path).getroot()
     model = root.find("TreeNodesModel")
-    assert {e.get("ID") for e in model} >= {"Perceive", "PlanMove", "Retry", "Inverter"}
+    ids = {e.get("ID") for e in model}
+    assert ids >= {"Perceive", "PlanMove"}
+    assert not ids & {"Retry", "RetryUntilSuccessful", "Inverter", "Parallel"}  # BT.CPP's own: no model entry
     assert model.find("Action[@ID='PlanMove']/input_port[@name='goal']").get("type") == "str"
     tree = parse_behaviour_tree_xml(str(out_path), node_registry=extended_registry())
     assert isinstance(tree, py_trees.composites.Parallel)

@@ -1,5 +1,6 @@
-"""Every shipped tree: YAML -> BT.CPP XML -> py_trees' own XML parser gives the same tree as the YAML,
-and running the XML gives the same episode as running the YAML."""
+"""Every shipped tree: YAML (py_trees' vocabulary) -> BT.CPP XML (BT.CPP's) -> py_trees' own XML parser (with
+bt_disasm's registry, which holds BT.CPP's nodes) gives the same tree as the YAML, exporting that XML again
+changes nothing, and running the XML gives the same episode as running the YAML."""
 
 import json
 import subprocess
@@ -13,6 +14,7 @@ from py_trees.ports_utils import strip_trailing_uuid4
 
 from bt_disasm.config import load_cell
 from bt_disasm.treefile import build_tree, load_tree, parse_tree_file
+from bt_disasm.treefile.btcpp import registration
 from bt_disasm.treefile.commands import export_xml
 from bt_disasm.treefile.plugins import extended_registry
 from bt_disasm.treefile.render import port_bindings
@@ -23,12 +25,16 @@ REGISTRY = extended_registry(entry_points=False)
 
 
 def structure(root: py_trees.behaviour.Behaviour) -> list[tuple]:
-    """Types, names, children counts and port bindings (remappings and constants), parents first."""
+    """BT.CPP node types with their parameters, names, children counts and the leaves' port bindings
+    (remappings and constants), parents first. Composites and decorators are compared as the BT.CPP node
+    they are, since the two vocabularies build different py_trees classes for the same node."""
     out = []
 
     def walk(node: py_trees.behaviour.Behaviour, depth: int) -> None:
-        out.append((depth, type(node).__name__, strip_trailing_uuid4(node.name), len(node.children),
-                    tuple(sorted(port_bindings(node).items()))))
+        tag, parameters = registration(node)
+        bindings = port_bindings(node) if not node.children else {}
+        out.append((depth, tag, tuple(sorted(parameters.items())), strip_trailing_uuid4(node.name),
+                    len(node.children), tuple(sorted(bindings.items()))))
         for child in node.children:
             walk(child, depth + 1)
 
@@ -55,6 +61,7 @@ def test_yaml_to_xml_to_py_trees_parser_gives_the_same_tree(path, tmp_path):
     assert any(b for *_, b in from_yaml), "bindings must be compared, not only names"
     py_trees.blackboard.Blackboard.clear()
     assert structure(load_tree(xml_path, ROBOTS, REGISTRY)) == from_yaml  # and our own XML reader agrees
+    assert export_xml(parse_tree_file(xml_path, ROBOTS), REGISTRY) == xml_path.read_text()  # a fixed point
 
 
 def _report(tmp_path: Path, tree: Path, tag: str) -> dict:
