@@ -15,7 +15,7 @@ from .document import BTCPP_FORMAT, MAIN_TREE_ATTR, SourceMap
 
 INCLUDE_TAGS = ("include", "import")  # BT.CPP writes <include path=.../>; py_trees also reads file=/src=
 INCLUDE_ATTRS = ("path", "file", "src")
-IGNORED_TOP_LEVEL = ("TreeNodesModel",)  # Groot's node palette: not part of the trees
+MODEL_TAG = "TreeNodesModel"  # Groot's node palette; only its SubTree port defaults matter to the trees
 
 
 class XmlReader:
@@ -71,7 +71,23 @@ class XmlReader:
                     self.content.error(child_loc, f"<{child.tag}> needs a path attribute")
                     continue
                 self.content.includes.append((target, child_loc))
-            elif child.tag not in IGNORED_TOP_LEVEL:
+            elif child.tag == MODEL_TAG:
+                self._subtree_defaults(child)
+            else:
                 self.content.error(child_loc, f"unexpected <{child.tag}> at the top level",
                                    "expected <BehaviorTree> or <include>")
         return self.content
+
+    def _subtree_defaults(self, model: ET.Element) -> None:
+        """BT.CPP declares a tree's ports in ``<TreeNodesModel><SubTree ID=...>``; make them the tree's ``_ports``
+        (an attribute already on ``<BehaviorTree>`` wins). A port without a default gets an empty one."""
+        trees = {t.tree_id: t.element for t in self.content.trees}
+        for entry in model.findall("SubTree"):
+            bt = trees.get(entry.get("ID", ""))
+            if bt is None:
+                continue
+            for port in entry:
+                name = port.get("name")
+                if port.tag.endswith("_port") and name and name not in bt.attrib:
+                    bt.set(name, port.get("default", ""))
+                    self.source.set_attr(bt, name, self.source.node(port))
