@@ -10,6 +10,15 @@ from pathlib import Path
 
 from rich.console import Console
 
+EXIT_CODES = """\
+exit status:
+  0    success (run: every object removed and no collision; validate: every file valid)
+  1    run: the episode ended without removing every object, or with a collision;
+       perception eval: the accuracy targets were not met
+  2    usage error, or a tree, cell, pack or plugin that cannot be used (the message says where)
+  130  interrupted (Ctrl-C)
+"""
+
 
 def _run(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, Progress, TextColumn
@@ -25,6 +34,13 @@ def _run(args: argparse.Namespace) -> int:
     err = Console(stderr=True)
     try:
         overrides = parse_assignments(args.set or [])
+    except ValueError as e:
+        err.print(f"error: {e}", style="red", markup=False)
+        return 2
+    from .monitoring.groot2 import Groot2Error, RealtimePacer
+
+    try:
+        pacer = RealtimePacer(args.realtime) if args.realtime is not None else None
     except ValueError as e:
         err.print(f"error: {e}", style="red", markup=False)
         return 2
@@ -60,11 +76,21 @@ def _run(args: argparse.Namespace) -> int:
         with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.fields[info]}"), console=err, transient=True, disable=args.quiet) as progress:
             task = progress.add_task("disassembling", total=None, info="")
 
+            server = None
+
             def on_tick(info) -> None:
+                if server is not None:
+                    server.update()
+                if pacer is not None:
+                    pacer(info.sim_time)
                 if info.tick % 15 == 0:
                     progress.update(task, total=info.total, completed=info.removed, info=f"{info.removed}/{info.total} removed · sim {info.sim_time:6.1f} s")
 
             episode = Episode(opts, on_tick)
+            if args.groot2 is not None:
+                server = _groot2_server(episode, opts, args.groot2)
+                err.print(f"Groot2: serving the tree on port {args.groot2} (connect Groot2 or `btview` to "
+                          f"localhost:{args.groot2})", markup=False, highlight=False)
             stats = None
             if args.show_tree:
                 from .treefile.render import RunStats
@@ -74,8 +100,11 @@ def _run(args: argparse.Namespace) -> int:
             try:
                 report = episode.run()
             finally:
+                if server is not None:
+                    server.update()
+                    server.close()
                 episode.close()
-    except (TreeFileError, ConfigError, FileNotFoundError, PluginError) as e:
+    except (TreeFileError, ConfigError, FileNotFoundError, PluginError, Groot2Error) as e:
         err.print(str(e), style="red", markup=False, highlight=False)
         return 2
     if not args.quiet:
@@ -94,10 +123,25 @@ def _run(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+def _groot2_server(episode, opts, port: int):
+    """Serve *episode*'s tree over Groot2's protocol (see :mod:`bt_disasm.monitoring.groot2`)."""
+    from .monitoring.groot2 import Groot2Server, describe_file
+    from .treefile.plugins import extended_registry
+
+    description = describe_file(str(episode.tree_file), episode.robot_names, episode.tree.root,
+                                extended_registry(plugins=opts.plugins), opts.overrides, opts.include_paths)
+    return Groot2Server(description, port)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="bt-disasm", description=__doc__)
+    from . import __version__
+
+    ap = argparse.ArgumentParser(prog="bt-disasm", description=__doc__, epilog=EXIT_CODES,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run a disassembly episode")
+    run = sub.add_parser("run", help="run a disassembly episode", epilog=EXIT_CODES,
+                         formatter_class=argparse.RawDescriptionHelpFormatter)
     run.add_argument("tree", nargs="?", default="disassembly", help="tree file path or shipped name (default: disassembly)")
     run.add_argument("--cell", default="ur10_x2", help="cell file or shipped name (default: ur10_x2)")
     run.add_argument("--pack", default="nissan_env200", help="pack file or shipped name (default: nissan_env200)")
@@ -111,6 +155,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--rrd", default="runs/latest.rrd")
     run.add_argument("--no-rrd", action="store_true", help="do not record")
     run.add_argument("--gui", action="store_true", help="PyBullet GUI (needs a display)")
+    run.add_argument("--groot2", nargs="?", const=1667, type=int, default=None, metavar="PORT",
+                     help="serve the running tree over Groot2's protocol, as BehaviorTree.CPP's Groot2Publisher "
+                          "(default port 1667; it also takes PORT+1); watch it with Groot2 or btview")
+    run.add_argument("--realtime", nargs="?", const=1.0, type=float, default=None, metavar="FACTOR",
+                     help="pace simulated time to wall time, FACTOR times as fast (default 1) so a person can watch")
     run.add_argument("--quiet", action="store_true")
     run.add_argument("--show-tree", action="store_true", help="after the run, print the tree with each node's final status and tick count")
     run.add_argument("--set", action="append", metavar="NAME=VALUE", help="tree parameter (a main-tree _ports entry, or Tree.name)")
@@ -130,8 +179,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line; returns the exit status (see EXIT_CODES)."""
     args = build_parser().parse_args(argv)
-    return args.func(args)
+    try:
+        return args.func(args)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover
