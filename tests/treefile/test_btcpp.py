@@ -296,3 +296,14 @@ def test_export_of_a_py_trees_tree_builds_the_same_nodes(write, registry):
         "Parallel"]
     assert [n.num_failures for n in built.children if type(n).__name__ == "RetryUntilSuccessful"] == [2]
     assert built.children[3].duration == 1.5
+
+
+def test_the_docs_btcpp_example_is_the_same_tree_in_xml_and_yaml(tmp_path):
+    from test_docs import EXAMPLES
+
+    texts = {name: body for name, body, *_ in EXAMPLES}
+    for name in ("worker.xml", "btcpp.yaml"):
+        (tmp_path / name).write_text(texts[name])
+    exported = [export_xml(parse_tree_file(tmp_path / name, ROBOTS), REGISTRY) for name in ("worker.xml", "btcpp.yaml")]
+    assert exported[0] == exported[1]
+    harness.load(exported[0]).tree.tick_exactly_once()
