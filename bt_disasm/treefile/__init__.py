@@ -57,8 +57,10 @@ Rules:
 * **Node types**: leaves are the tags of the registry given to the loader (PortsMixin subclasses);
   their attributes are input/output ports, plain constructor arguments, or ``name``. Output ports
   must be bound to a ``{key}``; required input ports without a default must be set. Built-ins are
-  what py_trees' builder knows: ``Sequence``/``Selector``/``Fallback`` (``memory``, default true),
-  ``Parallel`` (``policy``: ``success_on_all`` or ``success_on_one``, the default), every
+  BehaviorTree.CPP's own nodes (:mod:`.btcpp`: ``ReactiveSequence``, ``Parallel(success_count,
+  failure_count)``, ``RetryUntilSuccessful(num_attempts)``, ...; docs/trees.md maps them) and what
+  py_trees' builder knows: ``Sequence``/``Selector``/``Fallback`` (``memory``, default true),
+  ``Parallel`` (``policy``: ``success_on_all`` or ``success_on_one``), every
   ``py_trees.decorators`` class (``Inverter``, ``Repeat(num_success)``, ``Retry(num_failures)``,
   ``OneShot(policy)``, ``Timeout(duration)``, ``FailureIsSuccess``, ...) with its constructor
   arguments as attributes, and ``SubTree`` (``ID``, ``name``, port remappings, each of which must
@@ -82,7 +84,8 @@ Rules:
 * **Includes** are looked up relative to the including file, then in ``search_paths`` (``-I DIR``).
 
 ``.xml`` files are read as BehaviorTree.CPP v4 XML (``<include path=.../>`` supported) and get the
-same checks, with element positions; ``<TreeNodesModel>`` is ignored.
+same checks, with element positions; of ``<TreeNodesModel>`` only SubTree port defaults are read.
+:func:`to_xml` writes BT.CPP's own node names (:func:`.btcpp.export_root`).
 
 API
 ---

@@ -82,32 +82,31 @@ class _Parameters:
     def apply(self, values: dict[str, Any]) -> None:
         raise NotImplementedError
 
+    def initialise(self) -> None:
+        self.read_parameters()
+        super().initialise()  # type: ignore[misc]
+
 
 # -- controls --------------------------------------------------------------------------------------------
-class ReactiveSequence(PortsMixin, py_trees.composites.Sequence, register=False):
+class _Reactive:
+    """BT.CPP's reactive composites are py_trees' Sequence and Selector without memory."""
+
+    BT_NODE_KIND = "Control"
+    INPUT_PORTS: dict[str, PortInformation] = {}
+    OUTPUT_PORTS: dict[str, PortInformation] = {}
+
+    def __init__(self, name: str, children: Sequence[py_trees.behaviour.Behaviour] | None = None,
+                 behaviour_class_name: str | None = None, **kwargs: Any) -> None:
+        super().__init__(name=name, memory=False, children=children,  # type: ignore[call-arg]
+                         behaviour_class_name=behaviour_class_name, **kwargs)
+
+
+class ReactiveSequence(_Reactive, PortsMixin, py_trees.composites.Sequence, register=False):
     """BT.CPP's ReactiveSequence: every tick starts again at the first child (py_trees: Sequence, memory false)."""
 
-    BT_NODE_KIND = "Control"
-    INPUT_PORTS: dict[str, PortInformation] = {}
-    OUTPUT_PORTS: dict[str, PortInformation] = {}
 
-    def __init__(self, name: str, children: Sequence[py_trees.behaviour.Behaviour] | None = None,
-                 behaviour_class_name: str | None = None, **kwargs: Any) -> None:
-        super().__init__(name=name, memory=False, children=children, behaviour_class_name=behaviour_class_name,
-                         **kwargs)
-
-
-class ReactiveFallback(PortsMixin, py_trees.composites.Selector, register=False):
+class ReactiveFallback(_Reactive, PortsMixin, py_trees.composites.Selector, register=False):
     """BT.CPP's ReactiveFallback: every tick starts again at the first child (py_trees: Selector, memory false)."""
-
-    BT_NODE_KIND = "Control"
-    INPUT_PORTS: dict[str, PortInformation] = {}
-    OUTPUT_PORTS: dict[str, PortInformation] = {}
-
-    def __init__(self, name: str, children: Sequence[py_trees.behaviour.Behaviour] | None = None,
-                 behaviour_class_name: str | None = None, **kwargs: Any) -> None:
-        super().__init__(name=name, memory=False, children=children, behaviour_class_name=behaviour_class_name,
-                         **kwargs)
 
 
 PARALLEL_POLICIES = {"success_on_all": (-1, 1), "success_on_one": (1, 1)}
@@ -164,9 +163,6 @@ class Parallel(_Parameters, PortsMixin, py_trees.composites.Parallel, register=F
     def apply(self, values: dict[str, Any]) -> None:
         if not self.policy_name:
             self.counts = (int(values.get("success_count", -1)), int(values.get("failure_count", 1)))
-
-    def initialise(self) -> None:
-        self.read_parameters()
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
@@ -231,10 +227,6 @@ class Repeat(_Parameters, PortsMixin, py_trees.decorators.Repeat, register=False
     def apply(self, values: dict[str, Any]) -> None:
         self.num_success = int(values.get("num_cycles", values.get("num_success", self.num_success)))
 
-    def initialise(self) -> None:
-        self.read_parameters()
-        super().initialise()
-
 
 class RetryUntilSuccessful(_Parameters, PortsMixin, py_trees.decorators.Retry, register=False):
     """BT.CPP's RetryUntilSuccessful: run the child up to ``num_attempts`` times (-1: until it succeeds)."""
@@ -250,10 +242,6 @@ class RetryUntilSuccessful(_Parameters, PortsMixin, py_trees.decorators.Retry, r
 
     def apply(self, values: dict[str, Any]) -> None:
         self.num_failures = int(values.get("num_attempts", self.num_failures))
-
-    def initialise(self) -> None:
-        self.read_parameters()
-        super().initialise()
 
     def update(self) -> py_trees.common.Status:
         if self.num_failures < 0 and self.decorated.status == Status.FAILURE:
@@ -299,10 +287,6 @@ class Timeout(_Parameters, PortsMixin, py_trees.decorators.Timeout, register=Fal
                    "duration": _port(float, "py_trees' spelling: wall-clock seconds", required=False)}
     OUTPUT_PORTS: dict[str, PortInformation] = {}
 
-    def __init__(self, name: str, child: py_trees.behaviour.Behaviour,
-                 behaviour_class_name: str | None = None, **kwargs: Any) -> None:
-        super().__init__(name=name, child=child, behaviour_class_name=behaviour_class_name, **kwargs)
-
     @classmethod
     def check_tree_attributes(cls, elem: ET.Element) -> list[tuple[str | None, str, str]]:
         return _either(elem, "msec", "duration", "Timeout")
@@ -312,10 +296,6 @@ class Timeout(_Parameters, PortsMixin, py_trees.decorators.Timeout, register=Fal
             self.duration = int(values["msec"]) / 1000.0
         elif "duration" in values:
             self.duration = float(values["duration"])
-
-    def initialise(self) -> None:
-        self.read_parameters()
-        super().initialise()
 
 
 class Delay(_Parameters, PortsMixin, py_trees.decorators.Decorator, register=False):
@@ -335,7 +315,7 @@ class Delay(_Parameters, PortsMixin, py_trees.decorators.Decorator, register=Fal
         self.delay_s = int(values.get("delay_msec", 0)) / 1000.0
 
     def initialise(self) -> None:
-        self.read_parameters()
+        super().initialise()
         self.ready_at = time.monotonic() + self.delay_s
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:

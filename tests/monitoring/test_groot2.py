@@ -177,3 +177,15 @@ def test_btview_watches_a_running_episode(tmp_path):
     assert blackboard is not None and set(blackboard) == {"ur10_1", "Disassembly"}
     assert "target" in (blackboard["ur10_1"] or {}), blackboard  # RankTargets' output, in robot ur10_1's namespace
     assert json.loads(report.read_text())["sim_time_s"] >= 12.0
+
+
+def test_cli_reports_a_taken_port_and_a_bad_factor_with_exit_2(tmp_path, capsys):
+    from bt_disasm.cli import main
+
+    port = next(_ports)
+    args = ["run", "--time-limit", "0.1", "--no-rrd", "--quiet", "--report", str(tmp_path / "r.json")]
+    with Groot2Server(describe(*_empty_tree()), port):
+        assert main([*args, "--groot2", str(port)]) == 2
+    assert f"cannot serve Groot2 on ports {port} and {port + 1}" in capsys.readouterr().err
+    assert main([*args, "--realtime", "0"]) == 2
+    assert "--realtime factor must be positive" in capsys.readouterr().err

@@ -281,6 +281,8 @@ def test_export_of_a_py_trees_tree_builds_the_same_nodes(write, registry):
                 - OneShot: {name: once, policy: ON_COMPLETION, child: Fail}
                 - FailureIsSuccess: {name: fis, child: Fail}
                 - Parallel: {name: par, policy: success_on_one, children: [Fail]}
+                - OneShot: {name: latch, policy: ON_SUCCESSFUL_COMPLETION, child: Fail}
+                - PassThrough: {name: through, child: Fail}
         """))
     text = export_xml(parse_tree_file(path, []), registry)
     for expected in ('<ReactiveSequence name="main">', '<Fallback name="sel">',
@@ -288,12 +290,16 @@ def test_export_of_a_py_trees_tree_builds_the_same_nodes(write, registry):
                      '<Timeout name="t" msec="1500">', '<RunOnce name="once" then_skip="false">',
                      '<ForceSuccess name="fis">', '<Parallel name="par" success_count="1" failure_count="1">'):
         assert expected in text
+    models = harness.model_ports(ET.fromstring(text.split("\n", 1)[1]))
+    assert models["OneShot"][0] == models["PassThrough"][0] == "Decorator"  # no twin: declared as custom nodes
+    assert "policy" in models["OneShot"][1]
+    harness.load(text).tree.tick_exactly_once()  # and BT.CPP builds it all
     xml_path = path.with_suffix(".xml")
     xml_path.write_text(text)
     built = build_tree(parse_tree_file(xml_path, []), registry)
     assert [type(n).__name__ for n in built.children] == [
         "Selector", "RetryUntilSuccessful", "Repeat", "Timeout", "RunOnce", "ForceSuccess",
-        "Parallel"]
+        "Parallel", "OneShot", "PassThrough"]
     assert [n.num_failures for n in built.children if type(n).__name__ == "RetryUntilSuccessful"] == [2]
     assert built.children[3].duration == 1.5
 
