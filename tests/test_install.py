@@ -49,6 +49,11 @@ def test_wheel_from_sdist_installs_and_runs_from_any_folder(tmp_path):
         assert {p.relative_to(REPO).as_posix() for p in (REPO / folder).rglob("*") if p.is_file()
                 and "__pycache__" not in p.parts} <= in_sdist, f"the sdist lacks files of {folder}/"
 
+    direct = tmp_path / "direct"  # what `pip install .` builds: a wheel straight from the source tree
+    _run([sys.executable, "-m", "build", "--wheel", "--outdir", str(direct), str(REPO)], cwd=tmp_path)
+    missing = shipped - set(zipfile.ZipFile(next(direct.glob("*.whl"))).namelist())
+    assert not missing, f"missing from the wheel built from the tree: {sorted(missing)}"
+
     venv = tmp_path / "venv"
     _run([sys.executable, "-m", "venv", str(venv)], cwd=tmp_path)
     pip = [str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]

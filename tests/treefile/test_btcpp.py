@@ -313,3 +313,22 @@ def test_the_docs_btcpp_example_is_the_same_tree_in_xml_and_yaml(tmp_path):
     exported = [export_xml(parse_tree_file(tmp_path / name, ROBOTS), REGISTRY) for name in ("worker.xml", "btcpp.yaml")]
     assert exported[0] == exported[1]
     harness.load(exported[0]).tree.tick_exactly_once()
+
+
+def test_a_btcpp_vocabulary_tree_runs_an_episode(tmp_path):
+    """The docs' BT.CPP example (real leaves, _autoremap, a model default) as a `bt-disasm run` episode."""
+    import json
+    import subprocess
+    import sys
+
+    from test_docs import EXAMPLES
+
+    tree = tmp_path / "worker.xml"
+    tree.write_text(next(body for name, body, *_ in EXAMPLES if name == "worker.xml"))
+    argv = ["run", str(tree), "--time-limit", "10", "--no-rrd", "--quiet", "--report", "r.json", "--show-tree"]
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", *argv], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 1, done.stderr  # the tree succeeds without taking anything apart: exit 1
+    assert json.loads((tmp_path / "r.json").read_text())["status"] == "SUCCESS"
+    assert "Compare [Compare value→/target]  SUCCESS" in done.stdout  # _autoremap: the subtree's key is /target
+    assert "WaitSim [WaitSim seconds=0.5]" in done.stdout  # the default from <TreeNodesModel>
