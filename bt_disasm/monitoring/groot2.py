@@ -232,7 +232,11 @@ class Groot2Server:
                 if not poller.poll(100):
                     continue
                 frames = self._server.recv_multipart()
-                self._server.send_multipart(self.answer(frames))
+                try:
+                    reply = self.answer(frames)
+                except Exception as e:  # a REP socket must answer every request, or it is stuck for good
+                    reply = [b"error", f"{type(e).__name__}: {e}".encode()]
+                self._server.send_multipart(reply)
             except zmq.ZMQError:
                 if self._stop.is_set():
                     return

@@ -15,6 +15,7 @@ from .document import BTCPP_FORMAT, MAIN_TREE_ATTR, SourceMap
 
 INCLUDE_TAGS = ("include", "import")  # BT.CPP writes <include path=.../>; py_trees also reads file=/src=
 INCLUDE_ATTRS = ("path", "file", "src")
+GENERIC_TAGS = ("Action", "Condition", "Decorator", "Control")  # BT.CPP's long form: <Action ID="Perceive" .../>
 MODEL_TAG = "TreeNodesModel"  # Groot's node palette; only its SubTree port defaults matter to the trees
 
 
@@ -64,6 +65,7 @@ class XmlReader:
                 if not tree_id:
                     self.content.error(child_loc, "<BehaviorTree> needs an ID")
                     continue
+                self._short_form(child)
                 self.content.trees.append(TreeDef(tree_id, child, child_loc))
             elif child.tag.lower() in INCLUDE_TAGS:
                 target = next((child.get(a) for a in INCLUDE_ATTRS if child.get(a)), None)
@@ -77,6 +79,13 @@ class XmlReader:
                 self.content.error(child_loc, f"unexpected <{child.tag}> at the top level",
                                    "expected <BehaviorTree> or <include>")
         return self.content
+
+    @staticmethod
+    def _short_form(bt: ET.Element) -> None:
+        """``<Action ID="X" .../>`` (and Condition, Decorator, Control) is BT.CPP's long spelling of ``<X .../>``."""
+        for elem in bt.iter():
+            if elem.tag in GENERIC_TAGS and elem.get("ID"):
+                elem.tag = elem.attrib.pop("ID")
 
     def _subtree_defaults(self, model: ET.Element) -> None:
         """BT.CPP declares a tree's ports in ``<TreeNodesModel><SubTree ID=...>``; make them the tree's ``_ports``

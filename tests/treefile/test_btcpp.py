@@ -124,6 +124,16 @@ def test_btcpp_round_trip_gives_btcpp_the_same_tree(tmp_path):
     assert "_autoremap" in again and 'then_skip="false"' in again
 
 
+def test_btcpps_long_form_action_id_reads_as_the_short_form(tmp_path):
+    path = tmp_path / "long.xml"
+    path.write_text('<root BTCPP_format="4"><BehaviorTree ID="M"><Control ID="ReactiveSequence" name="s">'
+                    '<Action ID="Perceive" robot="ur10_1"/><Condition ID="Holding" robot="ur10_1"/>'
+                    '</Control></BehaviorTree></root>')
+    doc = parse_tree_file(path, ROBOTS)
+    assert [e.tag for e in doc.trees["M"].iter()] == ["BehaviorTree", "ReactiveSequence", "Perceive", "Holding"]
+    assert validate(doc, REGISTRY) == []
+
+
 def test_subtree_port_defaults_come_from_btcpp_subtree_models(tmp_path):
     path = tmp_path / "btcpp.xml"
     path.write_text(BTCPP_XML)
