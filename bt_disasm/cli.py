@@ -7,8 +7,13 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
+
+if TYPE_CHECKING:
+    from .executor import Episode, RunOptions
+    from .monitoring.groot2 import Groot2Server
 
 EXIT_CODES = """\
 exit status:
@@ -37,7 +42,8 @@ def _run(args: argparse.Namespace) -> int:
     except ValueError as e:
         err.print(f"error: {e}", style="red", markup=False)
         return 2
-    from .monitoring.groot2 import Groot2Error, RealtimePacer
+    from .monitoring.groot2 import Groot2Error
+    from .monitoring.realtime import RealtimePacer
 
     try:
         pacer = RealtimePacer(args.realtime) if args.realtime is not None else None
@@ -123,7 +129,7 @@ def _run(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
-def _groot2_server(episode, opts, port: int):
+def _groot2_server(episode: Episode, opts: RunOptions, port: int) -> Groot2Server:
     """Serve *episode*'s tree over Groot2's protocol (see :mod:`bt_disasm.monitoring.groot2`)."""
     from .monitoring.groot2 import Groot2Server, describe_file
     from .treefile.plugins import extended_registry

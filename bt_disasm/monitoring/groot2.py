@@ -301,25 +301,5 @@ class Groot2Server:
         return msgpack.packb(json.loads(json.dumps(out, default=str)), use_bin_type=True)
 
 
-class RealtimePacer:
-    """Holds the tick loop back so that simulated time runs *factor* times as fast as wall time."""
-
-    def __init__(self, factor: float = 1.0) -> None:
-        if factor <= 0:
-            raise ValueError(f"--realtime factor must be positive, not {factor}")
-        self.factor = factor
-        self._start: tuple[float, float] | None = None  # (wall, sim) at the first call
-
-    def __call__(self, sim_time: float) -> None:
-        now = time.monotonic()
-        if self._start is None:
-            self._start = (now, sim_time)
-            return
-        wall0, sim0 = self._start
-        ahead = wall0 + (sim_time - sim0) / self.factor - now
-        if ahead > 0:
-            time.sleep(ahead)
-
-
-__all__ = ["DEFAULT_PORT", "Groot2Error", "Groot2Server", "MonitoredNode", "RealtimePacer", "TreeDescription",
-           "describe", "describe_file"]
+__all__ = ["DEFAULT_PORT", "Groot2Error", "Groot2Server", "MonitoredNode", "TreeDescription", "describe",
+           "describe_file"]

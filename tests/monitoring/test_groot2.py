@@ -16,7 +16,8 @@ from btview.model import NodeStatus
 from btview.parser import parse_bt_xml
 from py_trees.ports import BehaviourWithPorts, PortInformation
 
-from bt_disasm.monitoring.groot2 import Groot2Error, Groot2Server, RealtimePacer, describe
+from bt_disasm.monitoring.groot2 import Groot2Error, Groot2Server, describe
+from bt_disasm.monitoring.realtime import RealtimePacer
 from bt_disasm.treefile import load_tree, parse_tree_file
 from bt_disasm.treefile.build import btcpp_root
 
