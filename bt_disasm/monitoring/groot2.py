@@ -103,7 +103,7 @@ def describe(btcpp_root: ET.Element, main_tree_id: str, root: py_trees.behaviour
 
     def add(elem: ET.Element, parent: ET.Element, path: str) -> None:
         uid = next(uids)
-        attrs = {k: v for k, v in elem.attrib.items() if k not in ("ID", "name")}
+        attrs = {k: v for k, v in elem.attrib.items() if k not in ("ID", "name", "_uid", "_fullpath")}
         if elem.tag == "SubTree":
             tree_id = elem.get("ID", "")
             sub_path = "/".join(p for p in (path, elem.get("name") or f"{tree_id}::{uid}") if p)
