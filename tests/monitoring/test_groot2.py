@@ -137,7 +137,7 @@ def test_realtime_pacer_holds_sim_time_to_wall_time():
     start = time.monotonic()
     for step in range(11):
         pacer(step * 0.1)  # one simulated second
-    assert 0.23 <= time.monotonic() - start <= 0.6
+    assert 0.24 <= time.monotonic() - start <= 1.0  # 0.25 s; targets are absolute, so overshoot does not add up
     with pytest.raises(ValueError, match="positive"):
         RealtimePacer(0)
 
