@@ -11,11 +11,15 @@ left exactly as exported and judged by BT.CPP's own parser and factory.
 
 from __future__ import annotations
 
+import itertools
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import behaviortreepy as bt
+import py_trees
+from py_trees.ports import BehaviourWithPorts, PortInformation
 
 Plan = Callable[[str], "bt.NodeStatus"]
 STATUS = {"s": bt.NodeStatus.SUCCESS, "f": bt.NodeStatus.FAILURE, "r": bt.NodeStatus.RUNNING}
@@ -124,3 +128,55 @@ def shape(xml_text: str) -> list[tuple[int, str, tuple[tuple[str, str], ...]]]:
     for bt_elem in ET.fromstring(xml_text).findall("BehaviorTree"):
         walk(bt_elem, 0)
     return out
+
+
+def name_composites(body: str) -> str:
+    """*body* with a unique ``name`` on every element but ``Step`` that has none: py_trees needs unique node
+    names (it joins them into paths), BT.CPP does not, so trees written for BT.CPP may lack them."""
+    counter = itertools.count()
+
+    def named(tag: str) -> str:
+        return tag if "name=" in tag else tag.replace(">", f' name="n{next(counter)}">', 1)
+
+    return re.sub(r"<(?!Step|/)[A-Za-z]+(?: [^>]*)?>", lambda m: named(m.group(0)), body)
+
+
+class Step(BehaviourWithPorts, register=False):
+    """The py_trees twin of the stand-in of :func:`stepper`: its name says its statuses (``a_rrs``)."""
+
+    INPUT_PORTS: dict[str, PortInformation] = {}
+    OUTPUT_PORTS: dict[str, PortInformation] = {}
+    log: list[str] = []
+
+    def initialise(self) -> None:
+        self.count = 0
+
+    def update(self) -> py_trees.common.Status:
+        name = self.name.rsplit(".", 1)[-1]
+        plan = name.rsplit("_", 1)[-1]
+        Step.log.append(name)
+        status = {"s": "SUCCESS", "f": "FAILURE", "r": "RUNNING"}[plan[min(self.count, len(plan) - 1)]]
+        self.count += 1
+        return py_trees.common.Status[status]
+
+
+SEMANTICS = {
+    "sequence_resumes": '<Sequence><Step name="a_s"/><Step name="b_rrs"/><Step name="c_s"/></Sequence>',
+    "reactive_sequence_rechecks": '<ReactiveSequence><Step name="a_s"/><Step name="b_rrs"/></ReactiveSequence>',
+    "fallback_resumes": '<Fallback><Step name="a_f"/><Step name="b_rrs"/><Step name="c_s"/></Fallback>',
+    "reactive_fallback_rechecks": '<ReactiveFallback><Step name="a_f"/><Step name="b_rrf"/>'
+                                  '<Step name="c_s"/></ReactiveFallback>',
+    "parallel_all": '<Parallel success_count="-1"><Step name="a_rs"/><Step name="b_rrrs"/></Parallel>',
+    "parallel_one": '<Parallel success_count="1" failure_count="1"><Step name="a_rrs"/><Step name="b_rrrs"/>'
+                    '</Parallel>',
+    "parallel_two_failures": '<Parallel success_count="3" failure_count="2"><Step name="a_rf"/><Step name="b_rs"/>'
+                             '<Step name="c_rrf"/></Parallel>',
+    "repeat": '<Repeat num_cycles="3"><Step name="a_s"/></Repeat>',
+    "repeat_fails": '<Repeat num_cycles="3"><Sequence><Step name="a_s"/><Step name="b_sf"/></Sequence></Repeat>',
+    "retry": '<RetryUntilSuccessful num_attempts="3"><Step name="a_f"/></RetryUntilSuccessful>',
+    "retry_then_success": '<RetryUntilSuccessful num_attempts="4"><Step name="a_ffs"/></RetryUntilSuccessful>',
+    "force": '<Sequence><ForceSuccess><Step name="a_f"/></ForceSuccess><Inverter><ForceFailure>'
+             '<Step name="b_rs"/></ForceFailure></Inverter></Sequence>',
+    "keep_running": '<KeepRunningUntilFailure><Step name="a_ssf"/></KeepRunningUntilFailure>',
+    "run_once": '<Sequence><RunOnce then_skip="false"><Step name="a_rs"/></RunOnce><Step name="b_f"/></Sequence>',
+}

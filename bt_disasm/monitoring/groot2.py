@@ -11,8 +11,9 @@ What is served mirrors ``Groot2Publisher`` (BehaviorTree.CPP 4.x, ``src/loggers/
   instance (the main tree, then every SubTree instance depth first), every node with ``name`` and a ``_uid``
   numbered in creation order (SubTree nodes included), ports as attributes, then a ``<TreeNodesModel>``;
 * the status buffer: ``uint16 uid, uint8 status`` per node, little-endian, with BT.CPP's codes (IDLE 0,
-  RUNNING 1, SUCCESS 2, FAILURE 3) and ``10 + previous`` for a node that went back to IDLE (py_trees:
-  INVALID). py_trees has no SubTree node, so a SubTree shows the status of its tree's root node;
+  RUNNING 1, SUCCESS 2, FAILURE 3) and ``10 + previous`` for a node that went back to IDLE: halted (py_trees:
+  INVALID) or, as BT.CPP does, reset by its parent once finished (:meth:`Groot2Server.update`). py_trees has
+  no SubTree node, so a SubTree shows the status of its tree's root node;
 * blackboards by SubTree instance path (``ur10_1``; the main tree by its ID), each key of that namespace;
 * recording (``TOGGLE_RECORDING``/``GET_TRANSITIONS``), and empty answers to the hook requests that Groot2
   sends on connecting. Breakpoints (``HOOK_INSERT``, ``BREAKPOINT_UNLOCK``) are refused with an error reply:
@@ -48,6 +49,11 @@ TOGGLE_RECORDING, GET_TRANSITIONS = ord("O"), ord("P")
 BTCPP_STATUS = {py_trees.common.Status.INVALID: 0, py_trees.common.Status.RUNNING: 1,
                 py_trees.common.Status.SUCCESS: 2, py_trees.common.Status.FAILURE: 3}
 IDLE_FROM = 10  # BT.CPP: IDLE_FROM_SUCCESS = 10 + SUCCESS, ...
+RUNNING, SUCCESS, FAILURE = 1, 2, 3
+# BT.CPP's nodes that keep their finished children's status while they run; every other node resets a child
+# to IDLE as soon as it finishes (decorators, reactive composites, SubTree), and every node resets all its
+# children when it finishes itself.
+KEEPS_FINISHED_CHILDREN = frozenset({"Sequence", "Fallback", "Parallel"})
 
 
 class Groot2Error(RuntimeError):
@@ -59,6 +65,8 @@ class MonitoredNode:
     """One node as Groot2 sees it: its uid, and the py_trees behaviour whose status it shows."""
 
     uid: int
+    tag: str
+    parent: int | None  # index of the parent in TreeDescription.nodes (a block's root: its SubTree node)
     behaviour: py_trees.behaviour.Behaviour | None = None  # a SubTree gets its tree's root once built
 
 
@@ -94,24 +102,24 @@ def describe(btcpp_root: ET.Element, main_tree_id: str, root: py_trees.behaviour
     nodes: list[MonitoredNode] = []
     namespaces = {main_tree_id: "/"}
 
-    def instance(tree_id: str, path: str) -> MonitoredNode:
+    def instance(tree_id: str, path: str, parent_index: int | None) -> MonitoredNode:
         block = ET.SubElement(out, "BehaviorTree", {"ID": tree_id, "_fullpath": path})
         first = len(nodes)
         for child in trees[tree_id]:
-            add(child, block, path)
+            add(child, block, path, parent_index)
         return nodes[first]
 
-    def add(elem: ET.Element, parent: ET.Element, path: str) -> None:
+    def add(elem: ET.Element, parent: ET.Element, path: str, parent_index: int | None) -> None:
         uid = next(uids)
         attrs = {k: v for k, v in elem.attrib.items() if k not in ("ID", "name", "_uid", "_fullpath")}
         if elem.tag == "SubTree":
             tree_id = elem.get("ID", "")
             sub_path = "/".join(p for p in (path, elem.get("name") or f"{tree_id}::{uid}") if p)
             ET.SubElement(parent, "SubTree", {"ID": tree_id, "_fullpath": sub_path, "_uid": str(uid), **attrs})
-            entry = MonitoredNode(uid)
+            entry = MonitoredNode(uid, "SubTree", parent_index)
             nodes.append(entry)
             namespaces[sub_path] = "/" + sub_path
-            entry.behaviour = instance(tree_id, sub_path).behaviour
+            entry.behaviour = instance(tree_id, sub_path, len(nodes) - 1).behaviour
             return
         behaviour = next(behaviours, None)
         tag = registration(behaviour)[0] if behaviour is not None else None
@@ -119,11 +127,12 @@ def describe(btcpp_root: ET.Element, main_tree_id: str, root: py_trees.behaviour
             raise Groot2Error(f"the built tree does not match the file at <{elem.tag} name={elem.get('name')!r}> "
                               f"(built: {tag})")
         node = ET.SubElement(parent, elem.tag, {"name": elem.get("name", elem.tag), "_uid": str(uid), **attrs})
-        nodes.append(MonitoredNode(uid, behaviour))
+        nodes.append(MonitoredNode(uid, elem.tag, parent_index, behaviour))
+        index = len(nodes) - 1
         for child in elem:
-            add(child, node, path)
+            add(child, node, path, index)
 
-    instance(main_tree_id, "")
+    instance(main_tree_id, "", None)
     if next(behaviours, None) is not None:
         raise Groot2Error("the built tree has more nodes than the file")
     if model is not None:
@@ -173,6 +182,8 @@ class Groot2Server:
         self.tree_uuid = uuid.uuid4().bytes
         self._lock = threading.Lock()
         self._last: dict[int, int] = {}  # uid -> last non-idle BT.CPP status
+        self._shown: dict[int, int] = {}  # uid -> status last shown (0: idle)
+        self._kept: dict[int, int] = {}  # uid -> status a child finished with while its parent still runs
         self._buffer = b""
         self._recording: float | None = None  # wall time recording started (s)
         self._transitions: list[tuple[int, int, int]] = []  # (usec since start, uid, status)
@@ -194,20 +205,42 @@ class Groot2Server:
 
     # -- the ticking side -------------------------------------------------------------------------------
     def update(self) -> None:
-        """Take every node's status now (call after each tick)."""
+        """Take every node's status now (call after each tick).
+
+        py_trees keeps a finished node's status until it runs again; BT.CPP sets it back to IDLE (remembering
+        it: ``10 + status``) as soon as its parent moves on. The buffer shows what BT.CPP's publisher would.
+        """
         now = time.monotonic()
+        nodes = self.description.nodes
         out = bytearray()
         with self._lock:
-            for node in self.description.nodes:
-                current = BTCPP_STATUS[node.behaviour.status] if node.behaviour is not None else 0
-                code = current
-                if current == 0 and self._last.get(node.uid):
-                    code = IDLE_FROM + self._last[node.uid]
-                if current and self._recording is not None and current != self._last.get(node.uid):
-                    self._transitions.append((int((now - self._recording) * 1e6), node.uid, current))
+            current = [BTCPP_STATUS[n.behaviour.status] if n.behaviour is not None else 0 for n in nodes]
+            idle = [False] * len(nodes)  # shown as reset by its parent
+            for i, node in enumerate(nodes):
+                if node.parent is not None and current[node.parent] == RUNNING and \
+                        nodes[node.parent].tag in KEEPS_FINISHED_CHILDREN:
+                    if current[i] in (SUCCESS, FAILURE):
+                        self._kept[node.uid] = current[i]
+                    elif current[i] == 0 and node.uid in self._kept:
+                        current[i] = self._kept[node.uid]  # py_trees let go of it, BT.CPP keeps it
+                    else:
+                        self._kept.pop(node.uid, None)
+                else:
+                    self._kept.pop(node.uid, None)
+                if current[i]:
+                    self._last[node.uid] = current[i]
+                if node.parent is None:  # BT.CPP's tickRoot resets a finished root too
+                    idle[i] = current[i] in (SUCCESS, FAILURE)
+                else:
+                    parent, status = node.parent, current[node.parent]
+                    idle[i] = (idle[parent] or status != RUNNING or (
+                        nodes[parent].tag not in KEEPS_FINISHED_CHILDREN and current[i] in (SUCCESS, FAILURE)))
+                shown = 0 if idle[i] or not current[i] else current[i]
+                code = shown or (IDLE_FROM + self._last[node.uid] if node.uid in self._last else 0)
+                if self._recording is not None and shown != self._shown.get(node.uid, 0):
+                    self._transitions.append((int((now - self._recording) * 1e6), node.uid, shown))
                     del self._transitions[:-1000]  # Groot2Publisher keeps the last 1000
-                if current:
-                    self._last[node.uid] = current
+                self._shown[node.uid] = shown
                 out += struct.pack("<HB", node.uid, code)
             self._buffer = bytes(out)
 

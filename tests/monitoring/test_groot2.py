@@ -14,7 +14,6 @@ import pytest
 from btview.client import ConnectionError_, Groot2Client
 from btview.model import NodeStatus
 from btview.parser import parse_bt_xml
-from py_trees.ports import BehaviourWithPorts, PortInformation
 
 from bt_disasm.monitoring.groot2 import Groot2Error, Groot2Server, describe
 from bt_disasm.monitoring.realtime import RealtimePacer
@@ -42,22 +41,6 @@ TREE = """\
 """
 
 
-class Step(BehaviourWithPorts, register=False):
-    """py_trees twin of the harness's stand-in: its name says its statuses."""
-
-    INPUT_PORTS: dict[str, PortInformation] = {}
-    OUTPUT_PORTS: dict[str, PortInformation] = {}
-
-    def initialise(self) -> None:
-        self.count = 0
-
-    def update(self) -> py_trees.common.Status:
-        plan = self.name.rsplit("_", 1)[-1]
-        self.count += 1
-        return py_trees.common.Status[{"s": "SUCCESS", "f": "FAILURE", "r": "RUNNING"}[
-            plan[min(self.count - 1, len(plan) - 1)]]]
-
-
 def _tree_nodes(xml: str) -> list[tuple]:
     """What a monitor shows of a tree: every node's uid, type, name and path, as btview parses it."""
     return [(n.uid, n.registration, n.name, n.path) for n in parse_bt_xml(xml).walk()]
@@ -67,11 +50,8 @@ def _statuses(client: Groot2Client) -> dict[int, NodeStatus]:
     return {uid: state.status for uid, state in client.poll().statuses.items()}
 
 
-def _last_results(client: Groot2Client) -> dict[int, NodeStatus]:
-    """Each node's status, or for a node back to IDLE the status it had before (BT.CPP resets finished
-    children to IDLE as their parent moves on, py_trees keeps their result: docs/trees.md)."""
-    return {uid: state.previous if state.status is NodeStatus.IDLE and state.previous else state.status
-            for uid, state in client.poll().statuses.items()}
+def _raw(client: Groot2Client) -> dict[int, int]:
+    return {uid: state.raw for uid, state in client.poll().statuses.items()}
 
 
 def test_same_tree_and_statuses_as_btcpps_own_groot2_publisher(tmp_path):
@@ -80,7 +60,7 @@ def test_same_tree_and_statuses_as_btcpps_own_groot2_publisher(tmp_path):
     loaded = harness.load(TREE)
     btcpp_port, our_port = next(_ports), next(_ports)
     publisher = harness.bt.Groot2Publisher(loaded.tree, btcpp_port)
-    root = load_tree(path, [], {"Step": Step})
+    root = load_tree(path, [], {"Step": harness.Step})
     server = Groot2Server(describe(btcpp_root(parse_tree_file(path)), "Main", root), our_port)
     theirs, ours = Groot2Client(port=btcpp_port, timeout_ms=3000), Groot2Client(port=our_port, timeout_ms=3000)
     try:
@@ -92,13 +72,43 @@ def test_same_tree_and_statuses_as_btcpps_own_groot2_publisher(tmp_path):
             loaded.tree.tick_exactly_once()
             tree.tick()
             server.update()
-            assert _last_results(ours) == _last_results(theirs)
+            assert _raw(ours) == _raw(theirs)  # byte for byte, finished children shown IDLE as BT.CPP does
         assert NodeStatus.RUNNING in _statuses(ours).values()
         running = {uid for uid, status in _statuses(theirs).items() if status is NodeStatus.RUNNING}
         assert running == {uid for uid, status in _statuses(ours).items() if status is NodeStatus.RUNNING}
         # both answer blackboard requests by SubTree instance name with MessagePack maps
         assert set(theirs.fetch_blackboard(["inner"])) == set(ours.fetch_blackboard(["inner"])) == {"inner"}
         assert theirs.fetch_blackboard(["inner", "Main"]).keys() == ours.fetch_blackboard(["inner", "Main"]).keys()
+    finally:
+        theirs.close()
+        ours.close()
+        server.close()
+        del publisher
+
+
+@pytest.mark.parametrize("case", sorted(harness.SEMANTICS), ids=str)
+def test_status_buffer_is_btcpps_byte_for_byte_tick_by_tick(case, tmp_path):
+    """Every tick of each BT.CPP node case: our buffer equals BT.CPP's Groot2Publisher's, finished children
+    shown back at IDLE (``10 + status``) exactly when BT.CPP resets them."""
+    body = harness.SEMANTICS[case]
+    loaded = harness.load(f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>')
+    btcpp_port, our_port = next(_ports), next(_ports)
+    publisher = harness.bt.Groot2Publisher(loaded.tree, btcpp_port)
+    path = tmp_path / "case.xml"
+    path.write_text(f'<root BTCPP_format="4"><BehaviorTree ID="Main">{harness.name_composites(body)}'
+                    '</BehaviorTree></root>')
+    root = load_tree(path, [], {"Step": harness.Step})
+    server = Groot2Server(describe(btcpp_root(parse_tree_file(path)), "Main", root), our_port)
+    theirs, ours = Groot2Client(port=btcpp_port, timeout_ms=3000), Groot2Client(port=our_port, timeout_ms=3000)
+    tree = py_trees.trees.BehaviourTree(root)
+    try:
+        for tick in range(8):
+            status = loaded.tree.tick_exactly_once()
+            tree.tick()
+            server.update()
+            assert _raw(ours) == _raw(theirs), f"tick {tick + 1}"
+            if status.name != "RUNNING":
+                break
     finally:
         theirs.close()
         ours.close()

@@ -15,7 +15,6 @@ from pathlib import Path
 import btcpp_harness as harness
 import py_trees
 import pytest
-from py_trees.ports import BehaviourWithPorts, PortInformation
 
 from bt_disasm.cli import main
 from bt_disasm.treefile import TreeFileError, build_tree, load_tree, parse_tree_file, validate
@@ -142,47 +141,6 @@ def test_subtree_port_defaults_come_from_btcpp_subtree_models(tmp_path):
     assert validate(doc, REGISTRY) == []
 
 
-class Step(BehaviourWithPorts, register=False):
-    """The py_trees twin of the harness's stand-in: its name says its statuses (``a_rrs``)."""
-
-    INPUT_PORTS: dict[str, PortInformation] = {}
-    OUTPUT_PORTS: dict[str, PortInformation] = {}
-    log: list[str] = []
-
-    def initialise(self) -> None:
-        self.count = 0
-
-    def update(self) -> py_trees.common.Status:
-        name = self.name.rsplit(".", 1)[-1]
-        plan = name.rsplit("_", 1)[-1]
-        Step.log.append(name)
-        status = {"s": "SUCCESS", "f": "FAILURE", "r": "RUNNING"}[plan[min(self.count, len(plan) - 1)]]
-        self.count += 1
-        return py_trees.common.Status[status]
-
-
-SEMANTICS = {
-    "sequence_resumes": '<Sequence><Step name="a_s"/><Step name="b_rrs"/><Step name="c_s"/></Sequence>',
-    "reactive_sequence_rechecks": '<ReactiveSequence><Step name="a_s"/><Step name="b_rrs"/></ReactiveSequence>',
-    "fallback_resumes": '<Fallback><Step name="a_f"/><Step name="b_rrs"/><Step name="c_s"/></Fallback>',
-    "reactive_fallback_rechecks": '<ReactiveFallback><Step name="a_f"/><Step name="b_rrf"/>'
-                                  '<Step name="c_s"/></ReactiveFallback>',
-    "parallel_all": '<Parallel success_count="-1"><Step name="a_rs"/><Step name="b_rrrs"/></Parallel>',
-    "parallel_one": '<Parallel success_count="1" failure_count="1"><Step name="a_rrs"/><Step name="b_rrrs"/>'
-                    '</Parallel>',
-    "parallel_two_failures": '<Parallel success_count="3" failure_count="2"><Step name="a_rf"/><Step name="b_rs"/>'
-                             '<Step name="c_rrf"/></Parallel>',
-    "repeat": '<Repeat num_cycles="3"><Step name="a_s"/></Repeat>',
-    "repeat_fails": '<Repeat num_cycles="3"><Sequence><Step name="a_s"/><Step name="b_sf"/></Sequence></Repeat>',
-    "retry": '<RetryUntilSuccessful num_attempts="3"><Step name="a_f"/></RetryUntilSuccessful>',
-    "retry_then_success": '<RetryUntilSuccessful num_attempts="4"><Step name="a_ffs"/></RetryUntilSuccessful>',
-    "force": '<Sequence><ForceSuccess><Step name="a_f"/></ForceSuccess><Inverter><ForceFailure>'
-             '<Step name="b_rs"/></ForceFailure></Inverter></Sequence>',
-    "keep_running": '<KeepRunningUntilFailure><Step name="a_ssf"/></KeepRunningUntilFailure>',
-    "run_once": '<Sequence><RunOnce then_skip="false"><Step name="a_rs"/></RunOnce><Step name="b_f"/></Sequence>',
-}
-
-
 def _btcpp_ticks(body: str, ticks: int) -> list[tuple[str, list[str]]]:
     loaded = harness.load(f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>')
     out = []
@@ -196,35 +154,27 @@ def _btcpp_ticks(body: str, ticks: int) -> list[tuple[str, list[str]]]:
 
 
 def _our_ticks(body: str, ticks: int, tmp_path: Path) -> list[tuple[str, list[str]]]:
-    counter = itertools.count()
-
-    def named(match: str) -> str:
-        return match if "name=" in match else match.replace(">", f' name="n{next(counter)}">', 1)
-
-    # py_trees needs unique node names, BT.CPP does not: name the composites (not the Steps).
-    import re
-
-    body = re.sub(r"<(?!Step|/)[A-Za-z]+(?: [^>]*)?>", lambda m: named(m.group(0)), body)
+    body = harness.name_composites(body)
     path = tmp_path / "semantics.xml"
     path.write_text(f'<root BTCPP_format="4"><BehaviorTree ID="Main">{body}</BehaviorTree></root>')
-    root = load_tree(path, [], {"Step": Step})
+    root = load_tree(path, [], {"Step": harness.Step})
     tree = py_trees.trees.BehaviourTree(root)
-    Step.log = []
+    harness.Step.log = []
     out = []
     for _ in range(ticks):
-        start = len(Step.log)
+        start = len(harness.Step.log)
         tree.tick()
-        out.append((root.status.name, Step.log[start:]))
+        out.append((root.status.name, harness.Step.log[start:]))
         if root.status.name != "RUNNING":
             break
     return out
 
 
-@pytest.mark.parametrize("case", SEMANTICS, ids=str)
+@pytest.mark.parametrize("case", harness.SEMANTICS, ids=str)
 def test_btcpp_nodes_tick_as_btcpp_ticks_them(case, tmp_path):
-    expected = _btcpp_ticks(SEMANTICS[case], 8)
+    expected = _btcpp_ticks(harness.SEMANTICS[case], 8)
     assert expected[-1][0] != "RUNNING" or case == "keep_running"
-    assert _our_ticks(SEMANTICS[case], 8, tmp_path) == expected
+    assert _our_ticks(harness.SEMANTICS[case], 8, tmp_path) == expected
 
 
 @pytest.mark.xfail(strict=True, reason="documented gap (docs/trees.md): after a RUNNING child finishes, BT.CPP's "
