@@ -9,10 +9,11 @@ STAMP := $(VENV)/.installed
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet torch==2.13.0
-	@# setuptools' notice that an editable install uses a path finder is information, not a problem
-	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/pip install --quiet -e ".[test]"
+	@# -qq: pip reports errors only (a pip config may add a warning per package for an index folder that
+	@# does not exist); setuptools' notice that an editable install uses a path finder is information
+	$(BIN)/pip install -qq --upgrade pip
+	$(BIN)/pip install -qq torch==2.13.0
+	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/pip install -qq -e ".[test]"
 	@command -v dot >/dev/null || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null && \
 	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq graphviz) >/dev/null 2>&1; } || \
 	  echo "note: graphviz not installed; 'bt-disasm show --format svg|png' will ask for it"
