@@ -28,6 +28,8 @@ BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm t
 GAP_M = 0.015  # free floor between two things standing on the tray floor
 CELL_PITCH_M = 0.010  # leaf cells of a stack: 9.5 mm thick, 0.5 mm apart
 MAX_DRAWS = 2000
+CABLE_MAX_M = 0.24  # the shipped cells' cable bins are 0.26 m inside: a longer cable lies across their walls
+BIN_OVERHANG_M = 0.05  # an object may be this much longer than its bin inside (it rests on the walls, centred)
 
 COLORS = {
     "battery_top": [0.25, 0.55, 0.85, 1],
@@ -179,7 +181,7 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
         pitch = across / (n_cab + 1) if n_cab else 0.0
         for k, off in enumerate(slots):
             width = min(rng.uniform(0.025, 0.035), 0.8 * pitch)
-            length = rng.uniform(0.6, 0.95) * length_max
+            length = min(rng.uniform(0.6, 0.95) * length_max, CABLE_MAX_M)
             if width < 0.02:
                 return None
             cable_n += 1
@@ -291,6 +293,11 @@ def check_pack(pack, cells) -> list[str]:
             ]
             if not takers:
                 problems.append(f"in {cell.name} no robot with a bin for {o.object_class} reaches {o.name}")
+            fx, fy = sorted(o.footprint, reverse=True)
+            for b in cell.bins:
+                bx, by = sorted(b.size[:2], reverse=True)
+                if b.object_class == o.object_class and (fx > bx + BIN_OVERHANG_M or fy > by + BIN_OVERHANG_M):
+                    problems.append(f"{o.name} ({fx:.2f} x {fy:.2f} m) does not fit {cell.name}'s bin {b.name}")
     if not problems:  # the costlier check last: the arms at home clear of the tray and the cover
         problems += _home_clearance(pack, cells)
     return problems
