@@ -21,9 +21,18 @@ DEFAULT_OUT = "assets/models/segnet_rgbd.pt"
 DEFAULT_CELL = "ur10_x2"  # the cell the standard train/eval sets are rendered in
 
 
-def default_folder(seed: int, count: int, cell: str = DEFAULT_CELL) -> Path:
-    """Where a dataset of ``seed``/``count`` rendered in ``cell`` lives by default (the standard x2 sets keep
-    their old names)."""
+def pack_tag(pack: str | None) -> str:
+    """A folder-name part for a ``--pack`` argument (``generated:100-149`` -> ``generated100-149``)."""
+    import re
+
+    return re.sub(r"[^A-Za-z0-9_.+-]+", "", (pack or "").replace(",", "+").replace("/", "_"))[:60]
+
+
+def default_folder(seed: int, count: int, cell: str = DEFAULT_CELL, pack: str | None = None) -> Path:
+    """Where a dataset of ``seed``/``count`` rendered in ``cell`` (of the packs ``pack`` names; unset: the shipped
+    pack) lives by default (the standard x2 sets of the shipped pack keep their old names)."""
+    if pack:
+        return DATA_ROOT / f"data_{cell}_{pack_tag(pack)}_seed{seed}_n{count}"
     return DATA_ROOT / (f"data_seed{seed}_n{count}" if cell == DEFAULT_CELL else f"data_{cell}_seed{seed}_n{count}")
 
 
@@ -36,7 +45,8 @@ def _dataset_cmdline(d: dict) -> str:
     """The command that renders the dataset a record part ({folder, seed, count, cell}) names."""
     cell = f" --cell {d['cell']}" if d.get("cell", DEFAULT_CELL) != DEFAULT_CELL else ""
     late = f" --late-stage {d['p_late']}" if d.get("p_late") else ""
-    return f"bt-disasm perception dataset {d['folder']}{cell}{late} --seed {d['seed']} --count {d['count']}"
+    pack = f" --pack {d['pack']}" if d.get("pack") else ""
+    return f"bt-disasm perception dataset {d['folder']}{cell}{pack}{late} --seed {d['seed']} --count {d['count']}"
 
 
 def _progress(console: Console, quiet: bool = False):
@@ -48,18 +58,21 @@ def _progress(console: Console, quiet: bool = False):
     )
 
 
-def _ensure_dataset(folder: Path | None, seed: int, count: int, console: Console, quiet: bool, cell: str = DEFAULT_CELL) -> Path:
-    from .learned.dataset import GeneratorOptions, write_dataset
+def _ensure_dataset(
+    folder: Path | None, seed: int, count: int, console: Console, quiet: bool, cell: str = DEFAULT_CELL, pack: str | None = None
+) -> Path:
+    from .learned.dataset import GeneratorOptions, pack_options, write_dataset
 
-    folder = folder or default_folder(seed, count, cell)
+    folder = folder or default_folder(seed, count, cell, pack)
     meta = folder / "meta.json"
     if meta.is_file():
         m = json.loads(meta.read_text())
-        if m.get("seed") == seed and m.get("count") == count and m.get("options", {}).get("cell", DEFAULT_CELL) == cell:
+        if (m.get("seed") == seed and m.get("count") == count and m.get("options", {}).get("cell", DEFAULT_CELL) == cell
+                and (m.get("pack_arg") or None) == (pack or None)):
             return folder
     with _progress(console, quiet) as prog:
-        task = prog.add_task(f"rendering seed {seed} ({cell})", total=count, info=str(folder))
-        write_dataset(folder, seed, count, GeneratorOptions(cell=cell), progress=lambda n: prog.advance(task, n))
+        task = prog.add_task(f"rendering seed {seed} ({cell}{', ' + pack if pack else ''})", total=count, info=str(folder))
+        write_dataset(folder, seed, count, GeneratorOptions(cell=cell, **pack_options(pack)), progress=lambda n: prog.advance(task, n), pack_arg=pack)
     return folder
 
 
@@ -86,8 +99,26 @@ def _training_data(args: argparse.Namespace, err: Console):
     return concat_datasets(loaded), parts
 
 
+def _pack_arg_error(pack: str | None, err: Console) -> bool:
+    """Say why a ``--pack`` argument is no good (an unknown pack, a malformed range); True when it is."""
+    if not pack:
+        return False
+    from bt_disasm.config import load_pack
+    from bt_disasm.packgen import parse_pack_list
+
+    try:
+        names = parse_pack_list(pack)
+        for n in names:
+            if not n.startswith("generated:"):  # generated packs are drawn when rendering (each takes a moment)
+                load_pack(n)
+    except Exception as e:  # noqa: BLE001 - say which pack, not a traceback
+        err.print(f"[red]--pack {pack!r}: {e}[/red]")
+        return True
+    return False
+
+
 def _dataset_cmd(args: argparse.Namespace) -> int:
-    from .learned.dataset import GeneratorOptions, write_dataset
+    from .learned.dataset import GeneratorOptions, pack_options, write_dataset
 
     from bt_disasm.config import load_cell
 
@@ -97,11 +128,15 @@ def _dataset_cmd(args: argparse.Namespace) -> int:
     except Exception as e:  # noqa: BLE001 - say which cell, not a traceback
         err.print(f"[red]no cell {args.cell!r}: {e}[/red]")
         return 2
-    opts = GeneratorOptions(cell=args.cell, shard_size=args.shard_size, p_late=args.late_stage)
+    pack = getattr(args, "pack", None)  # unset: the shipped pack
+    if _pack_arg_error(pack, err):
+        return 2
+    opts = GeneratorOptions(cell=args.cell, shard_size=args.shard_size, p_late=args.late_stage, **pack_options(pack))
     with _progress(err, args.quiet) as prog:
         task = prog.add_task(f"rendering seed {args.seed} ({args.cell})", total=args.count, info=str(args.out))
-        write_dataset(Path(args.out), args.seed, args.count, opts, progress=lambda n: prog.advance(task, n))
-    Console().print(f"dataset: {args.out} ({args.count} images, seed {args.seed}, cell {args.cell})")
+        write_dataset(Path(args.out), args.seed, args.count, opts, progress=lambda n: prog.advance(task, n), pack_arg=pack)
+    packs = f", packs {pack}" if pack else ""
+    Console().print(f"dataset: {args.out} ({args.count} images, seed {args.seed}, cell {args.cell}{packs})")
     return 0
 
 
@@ -288,8 +323,17 @@ def _eval_cmd(args: argparse.Namespace) -> int:
     if args.data and "," in args.data:
         err.print(f"[red]eval --data takes one dataset folder per call, got '{args.data}'[/red]")
         return 2
+    pack = getattr(args, "pack", None)  # unset: the shipped pack
+    if _pack_arg_error(pack, err):
+        return 2
     folder = Path(args.data) if args.data else None
-    folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell) if folder is None or not (folder / "meta.json").is_file() else folder
+    if folder is not None and pack and (folder / "meta.json").is_file():
+        got = json.loads((folder / "meta.json").read_text()).get("pack_arg")
+        if got != pack:
+            err.print(f"[red]{folder} holds images of {got or 'the shipped pack'}, not --pack {pack}[/red]")
+            return 2
+    if folder is None or not (folder / "meta.json").is_file():
+        folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell, pack)
     ds = _load(folder, err)
     if ds is None:
         return 2
@@ -327,6 +371,11 @@ def register(sub) -> None:
     d.add_argument(
         "--late-stage", type=float, default=0.0, metavar="P",
         help="share of late-stage scenes (stacks nearly or fully emptied, module mostly gone: the tray floor in view)",
+    )
+    d.add_argument(
+        "--pack", default=None, metavar="P",
+        help="the packs shown: a pack name or file, generated:S, a range generated:A-B or a comma-separated list "
+        "(image i shows the (i mod n)-th; default: the shipped pack)",
     )
     d.add_argument("--quiet", action="store_true")
     d.set_defaults(func=_dataset_cmd)
@@ -377,6 +426,11 @@ def register(sub) -> None:
     e.add_argument("--seed", type=int, default=DEFAULT_EVAL_SEED)
     e.add_argument("--count", type=int, default=DEFAULT_EVAL_COUNT)
     e.add_argument("--limit", type=int, default=None, help="only the first N images")
+    e.add_argument(
+        "--pack", default=None, metavar="P",
+        help="render the held-out set from these packs (as dataset --pack; default: the shipped pack), into "
+        f"{DATA_ROOT}/data_<cell>_<packs>_seed<S>_n<N>",
+    )
     e.add_argument(
         "--threads", type=int, default=os.cpu_count() or 1,
         help="torch threads (default: every core, as a perception process of its own would use them; episodes use 1)",

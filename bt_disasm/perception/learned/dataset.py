@@ -60,6 +60,8 @@ class GeneratorOptions:
 
     cell: str = "ur10_x2"
     pack: str = "nissan_env200"
+    # several packs (names, files or ``generated:S``): image i of a set shows packs[i % len(packs)]; empty: ``pack``
+    packs: tuple[str, ...] = ()
     p_cover_on: float = 0.08
     # a late stage (screws, cables and mostly the module gone, stacks nearly or fully emptied: the tray floor in
     # view, as at the end of an episode); drawn only when > 0, so sets rendered without it stay as they were
@@ -86,19 +88,44 @@ class Sample:
     T_world_cam: np.ndarray
     camera: str
     objects: list[dict] = field(default_factory=list)  # {id, class, name, top}
+    pack: str = ""  # the pack shown (its name as given to the generator)
 
 
 def _stack_key(spec: ObjectSpec) -> tuple[float, float] | None:
     return (round(spec.xyz[0], 3), round(spec.xyz[1], 3)) if spec.object_class == "leaf_cell" else None
 
 
+def pack_names(options: GeneratorOptions) -> tuple[str, ...]:
+    """The packs a set of these options shows, in order (image i: ``[i % n]``)."""
+    return tuple(options.packs) or (options.pack,)
+
+
+def pack_of_image(options: GeneratorOptions, index: int) -> str:
+    names = pack_names(options)
+    return names[index % len(names)]
+
+
+def pack_options(pack_arg: str | None) -> dict:
+    """GeneratorOptions fields for a ``--pack`` argument (a name/file, ``generated:S``, ``generated:A-B`` or a
+    comma-separated list; ``bt_disasm.packgen.parse_pack_list``): {} when unset (the shipped pack), ``pack``
+    for one pack, ``packs`` for several."""
+    if not pack_arg:
+        return {}
+    from bt_disasm.packgen import parse_pack_list
+
+    names = parse_pack_list(pack_arg)
+    return {"pack": names[0]} if len(names) == 1 else {"packs": tuple(names)}
+
+
 class SceneGenerator:
     """One PyBullet world reused for every scene; ``render(seed, index)`` sets it up and renders one image."""
 
-    def __init__(self, options: GeneratorOptions = GeneratorOptions(), cell: CellConfig | None = None, pack: PackConfig | None = None):
+    def __init__(self, options: GeneratorOptions = GeneratorOptions(), cell: CellConfig | None = None, pack: PackConfig | None = None,
+                 pack_name: str | None = None):
         self.opts = options
         self.cell = cell or load_cell(options.cell)
-        self.pack = pack or load_pack(options.pack)
+        self.pack_name = pack_name or (options.pack if pack is None else pack.name)
+        self.pack = pack or load_pack(self.pack_name)
         self.world = World(self.cell, self.pack)
         w, c = self.world, self.world.client
         self.client = c
@@ -115,6 +142,7 @@ class SceneGenerator:
             if k is not None:
                 stacks.setdefault(k, []).append(n)
         self.stacks = [sorted(v, key=lambda n: -self.specs[n].xyz[2]) for v in stacks.values()]
+        self.stack_of = {n: k for k, st in enumerate(self.stacks) for n in st}
         self.holders: dict[str, list[str]] = {}
         for n, s in self.specs.items():
             for held in s.holds:
@@ -125,6 +153,16 @@ class SceneGenerator:
                 if cov != "*":
                     self.covered_by.setdefault(cov, []).append(n)
         self.cover = [n for n, s in self.specs.items() if "*" in s.covers]
+        # plates that are part of the pack (a generated pack's, lying on a stack's top cell): they come off before
+        # the cells below them, and move with their stack. The shipped pack has none (then no draw is made for them)
+        self.pack_plates = [n for n, s in self.specs.items() if s.object_class == "plate"]
+        self.plate_on: dict[str, str] = {}  # pack plate -> the leaf cell (or other object) it lies on
+        for n in self.pack_plates:
+            under = [c for c in self.specs[n].covers if c != "*" and c in self.specs]
+            if under:
+                self.plate_on[n] = under[0]
+        # the generator's own plates are named apart from the pack's (the shipped pack's sets keep Plate_1, Plate_2)
+        self.extra_plate_prefix = "Extra_Plate_" if self.pack_plates else "Plate_"
         self.robot_bodies = {r.body for r in w.robots.values()}
         # plates: a small pool of bodies parked far away until a scene places them
         self.plates: list[int] = []
@@ -147,10 +185,15 @@ class SceneGenerator:
         if self.opts.p_late > 0 and rng.random() < self.opts.p_late:
             return self._late_stage(rng)
         removed = set(self.cover)
-        # leaf-cell stacks: remove the top k cells of each stack
+        # the pack's own plates: each one gone or still on its support (no draw for a pack without plates)
+        if self.pack_plates:
+            p_plate = rng.choice([0.0, 0.5, 1.0])
+            removed |= {n for n in self.pack_plates if rng.random() < p_plate}
+        kept_on = {self.plate_on[n] for n in self.pack_plates if n not in removed and n in self.plate_on}
+        # leaf-cell stacks: remove the top k cells of each stack (none under a plate that is still there)
         for st in self.stacks:
             k = int(rng.choice(len(st) + 1, p=_stack_probs(len(st))))
-            removed |= set(st[:k])
+            removed |= set(st[:k]) if not kept_on & set(st) else set()
         # screws, then cables they hold (all holders gone), then what the cables cover
         frac = rng.choice([0.0, 0.5, 1.0, rng.random()])
         for n in names:
@@ -171,7 +214,7 @@ class SceneGenerator:
         """Cover, screws and cables gone; the module gone with p 0.7 (it is free once the cables are); each stack
         emptied, or down to its last one or two cells."""
         removed = set(self.cover)
-        removed |= {n for n, s in self.specs.items() if s.object_class in ("screw", "cable")}
+        removed |= {n for n, s in self.specs.items() if s.object_class in ("screw", "cable", "plate")}  # plates before cells
         for n, s in self.specs.items():
             cs = self.covered_by.get(n)
             if cs and all(c in removed for c in cs) and s.object_class != "leaf_cell" and rng.random() < 0.7:
@@ -187,7 +230,8 @@ class SceneGenerator:
         jit: dict[str, np.ndarray] = {}
         groups: dict[object, np.ndarray] = {}
         for n, s in self.specs.items():
-            key = _stack_key(s) or n
+            under = self.plate_on.get(n)  # a pack plate moves with the stack it lies on
+            key = ("stack", self.stack_of[n]) if n in self.stack_of else ("stack", self.stack_of[under]) if under in self.stack_of else n
             if key not in groups:
                 groups[key] = np.array([*rng.normal(0, o.placement_jitter_m, 2), 0.0])
             jit[n] = groups[key] + np.array([*rng.normal(0, 0.0008, 2), 0.0])
@@ -205,21 +249,26 @@ class SceneGenerator:
             q = quat_from_matrix(rot_z(yaw))
             p.resetBasePositionAndOrientation(body, (self.home_xyz[n] + jit[n]).tolist(), q.tolist(), physicsClientId=c)
 
-    def _supports(self, removed: set[str]) -> list[tuple[np.ndarray, tuple[float, float], float]]:
-        """Free flat surfaces a plate can lie on: (centre xy, half extents, top z)."""
+    def _supports(self, removed: set[str]) -> list[tuple[np.ndarray, tuple[float, float], float, float]]:
+        """Free flat surfaces a plate can lie on: (centre xy, half extents, top z, yaw in the world)."""
         out = []
+        taken = {self.plate_on[n] for n in self.pack_plates if n not in removed and n in self.plate_on}
         for st in self.stacks:
             left = [n for n in st if n not in removed]
             s = self.specs[st[0]]
             xy = self.home_xyz[st[0]][:2]
+            if left and left[0] in taken:
+                continue  # a pack plate lies there already
             if left:
                 top = self.home_xyz[left[0]][2] + s.half_height
             else:
                 top = self.pack.origin[2] + self.pack.tray.floor
-            out.append((xy, (s.size[0] / 2, s.size[1] / 2), top))
+            out.append((xy, (s.size[0] / 2, s.size[1] / 2), top, self.pack.world_yaw(s)))
         for n, s in self.specs.items():
             if s.object_class == "battery_module" and n not in removed and all(cv in removed for cv in self.covered_by.get(n, [])):
-                out.append((self.home_xyz[n][:2], (s.size[0] / 2, s.size[1] / 2), self.home_xyz[n][2] + s.half_height))
+                if n in taken:
+                    continue
+                out.append((self.home_xyz[n][:2], (s.size[0] / 2, s.size[1] / 2), self.home_xyz[n][2] + s.half_height, self.pack.world_yaw(s)))
         return out
 
     def _plates(self, rng: np.random.Generator, removed: set[str]) -> list[tuple[int, np.ndarray, float]]:
@@ -232,12 +281,14 @@ class SceneGenerator:
             if si is None:
                 p.resetBasePositionAndOrientation(body, FAR_AWAY, [0, 0, 0, 1], physicsClientId=c)
                 continue
-            xy, (hx, hy), top = sup[si]
+            xy, (hx, hy), top, syaw = sup[si]
             sx, sy = rng.uniform(0.05, 0.11), rng.uniform(0.03, 0.07)
             th = rng.uniform(0.003, 0.006)
             yaw = rng.uniform(-0.3, 0.3) + (math.pi / 2 if rng.random() < 0.3 else 0.0)
             mx, my = max(0.0, hx - 0.06), max(0.0, hy - 0.05)
-            cxy = xy + np.array([rng.uniform(-mx, mx), rng.uniform(-my, my)])
+            # the offset and the plate's yaw are in the support's frame (a turned pack or stack turns them)
+            cxy = xy + rot_z(syaw)[:2, :2] @ np.array([rng.uniform(-mx, mx), rng.uniform(-my, my)])
+            yaw += syaw
             # a plate is a fresh visual each scene (its size varies): recreate it in place of the pooled one
             p.removeBody(body, physicsClientId=c)
             vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[sx / 2, sy / 2, th / 2], rgbaColor=(0.7, 0.45, 0.2, 1), physicsClientId=c)
@@ -345,7 +396,7 @@ class SceneGenerator:
         inst[np.isin(body, list(self.robot_bodies))] = ROBOT_ID
         objects = []
         entries = [(n, w.objects[n].body, self.specs[n].object_class) for n in self.specs]
-        entries += [(f"Plate_{i + 1}", b, "plate") for i, (b, _, _) in enumerate(plates)]
+        entries += [(f"{self.extra_plate_prefix}{i + 1}", b, "plate") for i, (b, _, _) in enumerate(plates)]
         plate_top = {b: top for b, top, _ in plates}
         for n, b, cls in entries:
             m = body == b
@@ -365,7 +416,7 @@ class SceneGenerator:
             rgb = np.clip(rgb.astype(np.float32) + rng.normal(0, sig, rgb.shape), 0, 255).astype(np.uint8)
         dsig = rng.uniform(0, o.depth_noise_max_m)
         depth = (depth + rng.normal(0, dsig, depth.shape) * (depth / 0.8) ** 2).astype(np.float32)
-        return Sample(np.ascontiguousarray(rgb), depth, inst, T, robot, objects)
+        return Sample(np.ascontiguousarray(rgb), depth, inst, T, robot, objects, self.pack_name)
 
 
 def _stack_probs(n: int) -> np.ndarray:
@@ -378,26 +429,50 @@ def _stack_probs(n: int) -> np.ndarray:
 # ---------------------------------------------------------------------------------------------- shards
 
 
+_PACKS: dict[str, PackConfig] = {}
+
+
 def write_dataset(
     out: Path,
     seed: int,
     count: int,
     options: GeneratorOptions = GeneratorOptions(),
     progress: Callable[[int], None] | None = None,
+    pack_arg: str | None = None,
 ) -> Path:
-    """Render ``count`` scenes with ``seed`` into ``out`` (npz shards + meta.json)."""
+    """Render ``count`` scenes with ``seed`` into ``out`` (npz shards + meta.json). With several packs
+    (``options.packs``), image ``i`` shows ``pack_of_image(options, i)``: the same arguments give the same set.
+    ``pack_arg``: the ``--pack`` argument that named the packs (kept in meta.json as ``pack_arg``)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    gen = SceneGenerator(options)
+    names = pack_names(options)
+    cell = load_cell(options.cell)
+    packs = _PACKS  # loaded once per process (a generated pack is drawn and checked on loading: about 1 s)
+    gen = SceneGenerator(options, cell=cell, pack=None if len(names) == 1 else packs.setdefault(names[0], load_pack(names[0])), pack_name=names[0])
     shards = []
     try:
         for start in range(0, count, options.shard_size):
             n = min(options.shard_size, count - start)
-            samples = []
-            for i in range(start, start + n):
-                samples.append(gen.render(seed, i))
-                if progress:
-                    progress(1)
+            if len(names) == 1:
+                samples = []
+                for i in range(start, start + n):
+                    samples.append(gen.render(seed, i))
+                    if progress:
+                        progress(1)
+            else:  # one world per pack and shard: render that pack's images of the shard, then put them in order
+                by_index: dict[int, Sample] = {}
+                for j, pn in enumerate(names):
+                    idx = [i for i in range(start, start + n) if i % len(names) == j]
+                    if not idx:
+                        continue
+                    if gen.pack_name != pn:
+                        gen.close()
+                        gen = SceneGenerator(options, cell=cell, pack=packs.setdefault(pn, load_pack(pn)), pack_name=pn)
+                    for i in idx:
+                        by_index[i] = gen.render(seed, i)
+                        if progress:
+                            progress(1)
+                samples = [by_index[i] for i in range(start, start + n)]
             name = f"shard_{start // options.shard_size:05d}.npz"
             save_shard(out / name, samples)
             shards.append({"file": name, "start": start, "count": n})
@@ -412,6 +487,7 @@ def write_dataset(
             "depth_scale_m": DEPTH_SCALE,
             "robot_id": ROBOT_ID,
             "options": asdict(options),
+            **({"pack_arg": pack_arg} if pack_arg else {}),
             "shards": shards,
         }
         (out / "meta.json").write_text(json.dumps(meta, indent=2))
@@ -434,6 +510,7 @@ def save_shard(path: Path, samples: list[Sample]) -> None:
         obj_class=np.array([CLASSES.index(o["class"]) for _, o in rows], dtype=np.uint8),
         obj_top=np.array([o["top"] for _, o in rows], dtype=np.float64).reshape(-1, 3),
         obj_name=np.array([o["name"] for _, o in rows], dtype="<U32"),
+        pack=np.array([s.pack for s in samples], dtype="<U64"),
     )
 
 
@@ -453,6 +530,12 @@ class Dataset:
     obj_name: np.ndarray
     K: np.ndarray
     meta: dict
+    pack: np.ndarray | None = None  # (n,) the pack each image shows (None: every image the meta's pack)
+
+    def __post_init__(self) -> None:
+        if self.pack is None:
+            opts = self.meta.get("options", {})
+            self.pack = np.array([opts.get("pack", GeneratorOptions.pack)] * len(self.rgb), dtype="<U64")
 
     def __len__(self) -> int:
         return len(self.rgb)
@@ -505,6 +588,7 @@ def concat_datasets(parts: list[Dataset]) -> Dataset:
         obj_name=cat("obj_name"),
         K=K,
         meta=meta,
+        pack=cat("pack"),
     )
 
 
@@ -515,6 +599,8 @@ def dataset_summary(ds: Dataset) -> dict:
     out = {"seed": m.get("seed"), "count": len(ds), "cell": opts.get("cell", GeneratorOptions.cell)}
     if opts.get("p_late", 0.0):
         out["p_late"] = opts["p_late"]
+    if m.get("pack_arg"):  # rendered with --pack (as given on the command line)
+        out["pack"] = m["pack_arg"]
     if m.get("folder"):
         out["folder"] = m["folder"]
     return out
@@ -528,7 +614,8 @@ def load_datasets(folders: list[Path], limit: int | None = None) -> Dataset:
 def load_dataset(folder: Path, limit: int | None = None) -> Dataset:
     folder = Path(folder)
     meta = json.loads((folder / "meta.json").read_text())
-    parts: dict[str, list] = {k: [] for k in ("rgb", "depth", "inst", "T_world_cam", "camera", "obj_image", "obj_id", "obj_class", "obj_top", "obj_name")}
+    parts: dict[str, list] = {k: [] for k in ("rgb", "depth", "inst", "T_world_cam", "camera", "obj_image", "obj_id", "obj_class", "obj_top", "obj_name", "pack")}
+    default_pack = meta.get("options", {}).get("pack", GeneratorOptions.pack)
     n = 0
     for sh in meta["shards"]:
         if limit is not None and n >= limit:
@@ -537,6 +624,7 @@ def load_dataset(folder: Path, limit: int | None = None) -> Dataset:
         take = sh["count"] if limit is None else min(sh["count"], limit - n)
         for k in ("rgb", "depth", "inst", "T_world_cam", "camera"):
             parts[k].append(z[k][:take])
+        parts["pack"].append(z["pack"][:take].astype("<U64") if "pack" in z.files else np.array([default_pack] * take, dtype="<U64"))
         keep = z["obj_image"] < take
         parts["obj_image"].append(z["obj_image"][keep] + n)
         for k in ("obj_id", "obj_class", "obj_top", "obj_name"):
@@ -557,4 +645,5 @@ def load_dataset(folder: Path, limit: int | None = None) -> Dataset:
         obj_name=cat["obj_name"],
         K=np.array(meta["K"]),
         meta=meta,
+        pack=cat["pack"],
     )

@@ -80,22 +80,30 @@ class TruthBuilder:
 
     def __init__(self, ds: Dataset):
         self.ds = ds
-        pack = load_pack(ds.meta.get("options", {}).get("pack", "nissan_env200"))
-        self.specs = {o.name: o for o in pack.objects}
-        self.home_top = {o.name: np.array(pack.world_xyz(o)) + [0.0, 0.0, o.half_height] for o in pack.objects}
+        self._packs: dict[str, tuple[dict, dict]] = {}  # pack name -> (specs, home tops): each image's own pack
+
+    def pack(self, name: str) -> tuple[dict, dict]:
+        if name not in self._packs:
+            pack = load_pack(name)
+            self._packs[name] = (
+                {o.name: o for o in pack.objects},
+                {o.name: np.array(pack.world_xyz(o)) + [0.0, 0.0, o.half_height] for o in pack.objects},
+            )
+        return self._packs[name]
 
     def __call__(self, i: int, img: CameraImage) -> GroundTruth:
         ds = self.ds
+        specs, home_top = self.pack(str(ds.pack[i]))
         blocked = ds.inst[i] == ROBOT_ID
         gt = GroundTruth([], [], [])
         objs = list(ds.objects(i))
         for iid, ci, top, name in objs:
             m = ds.inst[i] == iid
-            if name in self.home_top and np.linalg.norm(top - self.home_top[name]) > CARRIED_OFFSET_M:
+            if name in home_top and np.linalg.norm(top - home_top[name]) > CARRIED_OFFSET_M:
                 gt.carried.append(m)
                 continue
             det = detection_from_mask(m, img.depth_m, img.K, img.T_world_cam, CLASSES[ci], 1.0, img.robot, blocked)
-            if det is None or _covered(name, top, objs, self.specs):
+            if det is None or _covered(name, top, objs, specs):
                 gt.ignored.append((ci, m))
             else:
                 gt.targets.append((ci, m, top, det))
