@@ -87,3 +87,39 @@ def test_agrees_with_oracle_on_the_real_camera(perception, cell):
 def _top(w, obj) -> np.ndarray:
     pos, q = p.getBasePositionAndOrientation(obj.body, physicsClientId=w.client)
     return np.array(pos) + np.array(p.getMatrixFromQuaternion(q)).reshape(3, 3)[:, 2] * obj.spec.half_height
+
+
+# generated packs the weights never saw (not the benchmark's 100-149, not training's 1000-1199): 2006 has a module
+# with cables and screws, plates on stacks and a turned tray; 2010 fifteen cells in stacks of up to five
+@pytest.mark.parametrize("cell,pack", [("ur10_x2", "generated:2006"), ("ur10_x3", "generated:2010")])
+def test_agrees_with_oracle_on_a_generated_pack(perception, cell, pack):
+    w = World(load_cell(cell), load_pack(pack))
+    try:
+        robots = {r.body for r in w.robots.values()}
+        perception.robot_bodies = robots
+        orc = OraclePerception({o.body: o.spec.object_class for o in w.objects.values()}, robots)
+        specs = {o.name: o for o in w.pack.objects}
+        bottom = set()  # the lowest cell of each stack (cells of one stack share their x, y)
+        stacks: dict = {}
+        for n, s in specs.items():
+            if s.object_class == "leaf_cell":
+                stacks.setdefault((round(s.xyz[0], 3), round(s.xyz[1], 3)), []).append(n)
+        for st in stacks.values():
+            bottom.add(min(st, key=lambda n: specs[n].xyz[2]))
+        for stage in range(4):
+            for i, (name, o) in enumerate(w.objects.items()):
+                gone = (stage >= 1 and name == "Battery_Top") or (stage == 2 and name != "Battery_Top" and name not in bottom) or stage == 3
+                if gone:
+                    p.resetBasePositionAndOrientation(o.body, [0.1 * i, 3.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
+            present = [(0, 0, _top(w, o), n) for n, o in w.objects.items()]
+            covered = {o.body for n, o in w.objects.items() if _covered(n, _top(w, o), present, specs)}
+            for robot in w.robots:
+                image = RGBDCamera(w, robot, w.cell.camera).capture()
+                truth = [d for d in orc.detect(image) if d.instance_hint not in covered]
+                got = perception.detect(image)
+                assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), (robot, stage)
+                for d in truth:
+                    near = min(np.linalg.norm(g.grasp_point - d.grasp_point) for g in got if g.object_class == d.object_class)
+                    assert near < 0.005, (robot, d.object_class, near)
+    finally:
+        w.close()

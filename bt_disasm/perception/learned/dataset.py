@@ -206,9 +206,15 @@ class SceneGenerator:
                 removed.add(n)
         for n in names:
             cs = self.covered_by.get(n)
-            if cs and all(c in removed for c in cs) and rng.random() < 0.4:
+            free = all(c in removed for c in cs) if cs else self._bare_module(n)  # a module without cables is free at once
+            if free and rng.random() < 0.4:
                 removed.add(n)
         return removed
+
+    def _bare_module(self, name: str) -> bool:
+        """A module nothing covers (a generated pack's module without cables): it may go as soon as the cover is off.
+        (The shipped pack's module has cables: no draw is made for it here, so its sets stay the same.)"""
+        return self.specs[name].object_class == "battery_module" and not self.covered_by.get(name)
 
     def _late_stage(self, rng: np.random.Generator) -> set[str]:
         """Cover, screws and cables gone; the module gone with p 0.7 (it is free once the cables are); each stack
@@ -217,7 +223,8 @@ class SceneGenerator:
         removed |= {n for n, s in self.specs.items() if s.object_class in ("screw", "cable", "plate")}  # plates before cells
         for n, s in self.specs.items():
             cs = self.covered_by.get(n)
-            if cs and all(c in removed for c in cs) and s.object_class != "leaf_cell" and rng.random() < 0.7:
+            free = all(c in removed for c in cs) if cs else self._bare_module(n)
+            if free and s.object_class != "leaf_cell" and rng.random() < 0.7:
                 removed.add(n)
         for st in self.stacks:
             left = int(rng.choice(3, p=[0.55, 0.3, 0.15]))  # cells still on the stack
