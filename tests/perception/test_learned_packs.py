@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bt_disasm.perception.learned.dataset import GeneratorOptions, SceneGenerator, load_dataset, pack_options, write_dataset
+from bt_disasm.perception.learned.dataset import PACK_COLOUR_SHARE, GeneratorOptions, SceneGenerator, load_dataset, pack_options, write_dataset
 from bt_disasm.perception.learned.evaluate import TruthBuilder, camera_image
 
 # not benchmark packs (100-149) and not training packs (1000-1199): 2006 has a module with cables and screws,
@@ -26,10 +26,11 @@ def rich():
 
 
 def test_pack_options():
+    share = {"p_pack_colour": PACK_COLOUR_SHARE}
     assert pack_options(None) == {}
-    assert pack_options("generated:7") == {"pack": "generated:7"}
-    assert pack_options("generated:3-5") == {"packs": ("generated:3", "generated:4", "generated:5")}
-    assert pack_options("nissan_env200,generated:9") == {"packs": ("nissan_env200", "generated:9")}
+    assert pack_options("generated:7") == {"pack": "generated:7", **share}
+    assert pack_options("generated:3-5") == {"packs": ("generated:3", "generated:4", "generated:5"), **share}
+    assert pack_options("nissan_env200,generated:9") == {"packs": ("nissan_env200", "generated:9"), **share}
 
 
 def test_pack_list_spreads_over_images_and_is_recorded(tmp_path, rich):

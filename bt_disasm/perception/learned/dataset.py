@@ -42,6 +42,7 @@ CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cel
 ROBOT_ID = 255
 DEPTH_SCALE = 1e-4  # metres per depth unit on disk
 FAR_AWAY = (0.0, 6.0, -3.0)  # removed objects are parked here, out of every view
+PACK_COLOUR_SHARE = 0.35  # GeneratorOptions.p_pack_colour of ``--pack`` sets
 
 # class-plausible colours: (base rgb, per-channel jitter), one of which is picked per object
 PALETTES: dict[str, list[tuple[tuple[float, float, float], float]]] = {
@@ -78,6 +79,10 @@ class GeneratorOptions:
     rgb_noise_max: float = 6.0  # std of Gaussian RGB noise, drawn per image in [0, max]
     depth_noise_max_m: float = 0.001  # std of Gaussian depth noise, drawn per image in [0, max]
     shard_size: int = 200
+    # each pack object keeps its own colour from the pack file (slightly jittered) with this probability, else a
+    # palette colour; drawn only when > 0 (the shipped pack's sets stay the same). ``--pack`` sets use
+    # PACK_COLOUR_SHARE: a generated pack's plates are purple in an episode, a colour no palette has
+    p_pack_colour: float = 0.0
 
 
 @dataclass
@@ -108,13 +113,13 @@ def pack_of_image(options: GeneratorOptions, index: int) -> str:
 def pack_options(pack_arg: str | None) -> dict:
     """GeneratorOptions fields for a ``--pack`` argument (a name/file, ``generated:S``, ``generated:A-B`` or a
     comma-separated list; ``bt_disasm.packgen.parse_pack_list``): {} when unset (the shipped pack), ``pack``
-    for one pack, ``packs`` for several."""
+    for one pack, ``packs`` for several, and ``p_pack_colour`` (objects in their pack file's colours at times)."""
     if not pack_arg:
         return {}
     from bt_disasm.packgen import parse_pack_list
 
     names = parse_pack_list(pack_arg)
-    return {"pack": names[0]} if len(names) == 1 else {"packs": tuple(names)}
+    return ({"pack": names[0]} if len(names) == 1 else {"packs": tuple(names)}) | {"p_pack_colour": PACK_COLOUR_SHARE}
 
 
 class SceneGenerator:
@@ -308,6 +313,10 @@ class SceneGenerator:
     def _colours(self, rng: np.random.Generator, plates: list[int]) -> None:
         c = self.client
         for n, s in self.specs.items():
+            if self.opts.p_pack_colour > 0 and rng.random() < self.opts.p_pack_colour:
+                col = np.clip(np.array(s.color[:3]) * rng.uniform(0.9, 1.1) + rng.uniform(-0.03, 0.03, 3), 0, 1)
+                p.changeVisualShape(self.world.objects[n].body, -1, rgbaColor=[*col, 1.0], physicsClientId=c)
+                continue
             self._paint(self.world.objects[n].body, -1, s.object_class, rng)
         for b in plates:
             self._paint(b, -1, "plate", rng)
