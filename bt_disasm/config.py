@@ -19,6 +19,7 @@ from .resources import resolve_named
 # The paper's class priority (section 3.2.2): cover, screws, cables, plates, modules, leaf cells.
 DEFAULT_CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
 UR10_REACH_M = 1.3
+SHOULDER_Z_M = 0.1273  # the shoulder joint above the base: reach is measured from there
 
 
 class ConfigError(ValueError):
@@ -156,9 +157,7 @@ class PackConfig:
 
     def to_world(self, x: float, y: float, z: float = 0.0) -> tuple[float, float, float]:
         """A point of the pack frame in the world."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        ox, oy, oz = self.origin
-        return (ox + c * x - s * y, oy + s * x + c * y, oz + z)
+        return _pack_to_world(self.origin, self.yaw, x, y, z)
 
     def to_pack(self, x: float, y: float) -> tuple[float, float]:
         """A world point's x, y in the pack frame."""
@@ -314,6 +313,13 @@ def load_cell(value: str | Path) -> CellConfig:
 GENERATED_PREFIX = "generated:"
 
 
+def _pack_to_world(origin, yaw: float, x: float, y: float, z: float) -> tuple[float, float, float]:
+    """A point of a pack frame (at ``origin``, turned by ``yaw``) in the world."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    ox, oy, oz = origin
+    return (ox + c * x - s * y, oy + s * x + c * y, oz + z)
+
+
 def load_pack(value: str | Path) -> PackConfig:
     """Load a pack by path, shipped name (``nissan_env200``) or ``generated:SEED`` (made by the pack generator,
     the same pack for the same seed)."""
@@ -368,13 +374,12 @@ def pack_from_data(data: Any, path: Path) -> PackConfig:
     origin = r.vec("origin", 3, (0.0, 0.0, 0.0))
     yaw = math.radians(float(r.get("yaw_deg", 0.0, (int, float))))
     # zones are written in the pack frame; a turned pack gets the world-axis box around its turned zone
-    frame = PackConfig("", path, origin, classes, TrayConfig((1.0, 1.0, 1.0)), (), (), yaw)  # type: ignore[arg-type]
     zones = []
     for zname, zd in (r.get("zones", {}, dict) or {}).items():
         zr = r.sub(f"zones.{zname}", zd)
         (cx, cy, cz), (sx, sy, sz) = zr.vec("center", 3), zr.vec("size", 3)
         c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
-        zones.append(ZoneConfig(str(zname), frame.to_world(cx, cy, cz), (c * sx + s * sy, s * sx + c * sy, sz)))
+        zones.append(ZoneConfig(str(zname), _pack_to_world(origin, yaw, cx, cy, cz), (c * sx + s * sy, s * sx + c * sy, sz)))
     return PackConfig(
         name=r.get("name", path.stem, str),
         path=path,
@@ -396,6 +401,6 @@ def reach_report(cell: CellConfig, pack: PackConfig, fraction: float = 0.85) -> 
         out[o.name] = [
             rb.name
             for rb in cell.robots
-            if math.dist((x, y, top), (rb.base_xyz[0], rb.base_xyz[1], rb.base_xyz[2] + 0.1273)) <= fraction * UR10_REACH_M
+            if math.dist((x, y, top), (rb.base_xyz[0], rb.base_xyz[1], rb.base_xyz[2] + SHOULDER_Z_M)) <= fraction * UR10_REACH_M
         ]
     return out

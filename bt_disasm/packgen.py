@@ -21,7 +21,6 @@ import yaml
 
 GENERATOR_VERSION = 1
 REACH_FRACTION = 0.85
-SHOULDER_Z_M = 0.1273
 BASE_RADIUS_M = 0.12  # a UR10 base with its cable outlet, plus a little
 WALL_MARGIN_M = 0.02  # free floor between a wall and what stands near it (the cup and tool come down there)
 BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm thick)
@@ -156,8 +155,7 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
         objects.append(d)
         return d
 
-    cover = obj("Battery_Top", "battery_top", [sx, sy, 0.01], [0.0, 0.0, h + 0.005], mass=1.5, covers=["*"])
-    del cover
+    obj("Battery_Top", "battery_top", [sx, sy, 0.01], [0.0, 0.0, h + 0.005], mass=1.5, covers=["*"])
     # modules first (the biggest), then the leaf-cell stacks around them
     n_mod = int(rng.integers(r.modules[0], r.modules[1] + 1))
     screw_n = cable_n = 0
@@ -235,6 +233,8 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
 
 def check_pack(pack, cells) -> list[str]:
     """Why ``pack`` (a PackConfig) is no good for ``cells`` (CellConfigs); empty when it is."""
+    from .config import reach_report
+
     problems: list[str] = []
     specs = {o.name: o for o in pack.objects}
     # covers and holds: known names, and no cycle (what must come off first never waits on itself)
@@ -282,16 +282,9 @@ def check_pack(pack, cells) -> list[str]:
             base = _rect(rb.base_xyz[0], rb.base_xyz[1], 2 * BASE_RADIUS_M, 2 * BASE_RADIUS_M, 0.0)
             if _overlap(tray, base):
                 problems.append(f"the tray overlaps {cell.name}'s base of {rb.name}")
+        reach = reach_report(cell, pack, REACH_FRACTION)
         for o in pack.objects:
-            x, y, z = pack.world_xyz(o)
-            top = (x, y, z + o.half_height)
-            takers = [
-                rb.name
-                for rb in cell.robots
-                if cell.has_bin(rb.name, o.object_class)
-                and math.dist(top, (rb.base_xyz[0], rb.base_xyz[1], rb.base_xyz[2] + SHOULDER_Z_M)) <= REACH_FRACTION * 1.3
-            ]
-            if not takers:
+            if not any(cell.has_bin(r, o.object_class) for r in reach[o.name]):
                 problems.append(f"in {cell.name} no robot with a bin for {o.object_class} reaches {o.name}")
             fx, fy = sorted(o.footprint, reverse=True)
             for b in cell.bins:

@@ -19,8 +19,7 @@ from bt_disasm.worldmodel import Track, TrackState
 from .holdoffs import HoldOffs
 from .params import CoordinationParams
 
-UR10_REACH_M = 1.3
-SHOULDER_Z_M = 0.1273
+SHOULDER_Z_M = 0.1273  # the UR10's shoulder above its base (config.reach_report measures from there too)
 
 
 @dataclass(frozen=True)
