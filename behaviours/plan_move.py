@@ -126,7 +126,7 @@ class PlanMove(DisasmBehaviour):
         # a retry (after a conflict with the others' commitments or a detour wait) in the same situation as the
         # last attempt (same start, same rests of the others, same scene) plans the same: reuse that plan and
         # only check its timing again
-        situation = (motion.scene.version, motion.start_q(robot).tobytes(), *(q.tobytes() for q in motion.others_rest(robot).values()))
+        situation = motion.situation(robot)
         if self._last_plan is not None and self._last_plan[0] == situation:
             goal_q, traj = self._last_plan[1], self._last_plan[2]
         else:

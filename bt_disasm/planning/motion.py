@@ -143,6 +143,11 @@ class MotionService:
     def start_q(self, robot: str) -> np.ndarray:
         return self.controller(robot).final_q
 
+    def situation(self, robot: str) -> tuple:
+        """What a plan for ``robot`` depends on: the scene, where it starts, where the others will rest. Two
+        queries in the same situation plan the same (PlanMove reuses a plan; a failed query is not repeated)."""
+        return (self.scene.version, self.start_q(robot).tobytes(), *(q.tobytes() for q in self.others_rest(robot).values()))
+
     def tool_poses_down(self, robot: str, point, yaw_hint: float) -> list[np.ndarray]:
         """Tool-down poses at ``point`` for yaws hint, hint+90, +180, +270 (a cup is symmetric enough)."""
         return [pose_matrix(point, tool_down_rotation(yaw_hint + k * math.pi / 2)) for k in range(4)]
@@ -158,6 +163,7 @@ class MotionService:
         others = self.others_rest(robot)
         cands = self._ik_candidates(robot, poses, q_ref)
         waits: list[frozenset[str]] = []
+        invalid = []
         for q, T in cands:
             if self.scene.state_valid(robot, q, others, ignore, self.opts.robot_margin):
                 verdict = True if accept is None else accept(q, T)
@@ -165,8 +171,15 @@ class MotionService:
                     return q
                 if verdict:
                     waits.append(frozenset(verdict))
-        waits += [self.scene.blockers(robot, q, others, self.opts.robot_margin) for q, _ in cands if self._only_robots_in_way(robot, q, others, ignore)]
-        waits = [w for w in waits if w]
+            else:
+                invalid.append(q)
+        for q in invalid:
+            if len(others) == 1 and waits:
+                break  # with one other robot every wait is on it: no fewer can be found
+            if self._only_robots_in_way(robot, q, others, ignore):
+                w = self.scene.blockers(robot, q, others, self.opts.robot_margin)
+                if w:
+                    waits.append(w)
         if waits:
             fewest = min(waits, key=lambda b: (len(b), sorted(b)))  # the goal that the fewest robots stand in the way of
             raise BlockedError(f"{robot}: every IK solution is blocked by another robot ({len(cands)} candidates; {', '.join(sorted(fewest))} in the way)", fewest)
@@ -230,7 +243,7 @@ class MotionService:
         # a query that just used up its budget in the same situation (same start, goal, rests and scene) would
         # most likely again: it fails at once until a back-off in sim time (doubling per failure, up to
         # FAILED_BACKOFF_MAX_S) has passed, so a tree that retries it every tick does not burn a core on it
-        situation = (robot, np.round(goal_q, 6).tobytes(), start.tobytes(), self.scene.version, planner, *(q.tobytes() for q in others.values()))
+        situation = (robot, np.round(goal_q, 6).tobytes(), planner, *self.situation(robot))
         failures, until = self._failed.get(situation, (0, -math.inf))
         if self.world.time < until:
             raise MotionError(f"{robot}: {label}: no path ({failures} failed queries in this situation; next try at t={until:.1f} s)")
