@@ -165,7 +165,8 @@ class Episode:
         while True:
             self.tree.tick()
             status = self.tree.root.status
-            self._coordinate(coordinator)
+            removed = sum(o.removed for o in w.objects.values())  # only Drop (in the tick) changes it
+            self._coordinate(coordinator, removed)
             if self.recorder is not None:
                 self.recorder.after_tick(tick)
             if status in (py_trees.common.Status.SUCCESS, py_trees.common.Status.FAILURE):
@@ -203,7 +204,7 @@ class Episode:
                 if self.services.reservations.holders:
                     self.services.reservations.release_on_exit(n, holding, self._link_points(n), w.time)
             if self.on_tick is not None:
-                self.on_tick(TickInfo(tick, w.time, sum(o.removed for o in w.objects.values()), total))
+                self.on_tick(TickInfo(tick, w.time, removed, total))
         self.wall_time_s = time.perf_counter() - t_wall
         self.ticks = tick
         self.final_status = status
@@ -212,13 +213,12 @@ class Episode:
             self.recorder.close(report)
         return report
 
-    def _coordinate(self, coordinator: Coordinator) -> None:
+    def _coordinate(self, coordinator: Coordinator, removed: int) -> None:
         """Tell the coordinator what it cannot see for itself (which arms are at rest, which hold nothing,
         how many objects are out) and log what it decides."""
         w, now = self.world, self.world.time
         at_rest = {n for n, r in w.robots.items() if r.controller.busy_until <= now}
         hands_free = {n for n in self.robot_names if self.services.grippers[n].held is None}
-        removed = sum(o.removed for o in w.objects.values())
         for text in coordinator.update(now, at_rest, hands_free, removed):
             self.services.log("INFO", f"coordinator: {text}")
 

@@ -75,7 +75,8 @@ class EpisodeRecorder:
             readers, writers = names(meta.read), names(meta.write)
             self.rec.log_event(0, 0.0, f"{OBJECTS_KEY}: written by {len(writers)} nodes: {', '.join(writers)}", "INFO", entity=BLACKBOARD_LOG)
             self.rec.log_event(0, 0.0, f"{OBJECTS_KEY}: read by {len(readers)} nodes: {', '.join(readers)}", "INFO", entity=BLACKBOARD_LOG)
-        if bb.activity_stream is None:
+        self._own_stream = bb.activity_stream is None
+        if self._own_stream:
             bb.enable_activity_stream(maximum_size=100000)
 
     def _node_path(self, node) -> str:
@@ -156,5 +157,7 @@ class EpisodeRecorder:
         for robot, pts in self.ep.executed.items():
             if len(pts) > 1:
                 rec.log_path(self.ep.ticks, w.time, robot, "executed", np.array(pts))
+        if self._own_stream:  # turned on for this recording only
+            py_trees.blackboard.Blackboard.disable_activity_stream()
         rec.log_event(0, w.time, "report: " + json.dumps({k: report[k] for k in ("removed", "total", "makespan_s", "collisions", "min_separation_m")}), "INFO")
         rec.close()
