@@ -70,18 +70,23 @@ def test_agrees_with_oracle_on_the_real_camera(perception, cell):
                         p.resetBasePositionAndOrientation(o.body, [0.1 * i, 3.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
             # what the robots can pick: not a lower cell of a stack, whose side face the oracle may still pass as a
             # sliver from an oblique view (the x3/x4 cameras); the evaluation leaves those out the same way
-            present = [(0, 0, _top(w, o), n) for n, o in w.objects.items()]
-            covered = {o.body for n, o in w.objects.items() if _covered(n, _top(w, o), present, specs)}
-            for robot in w.robots:
-                image = RGBDCamera(w, robot, w.cell.camera).capture()
-                truth = [d for d in orc.detect(image) if d.instance_hint not in covered]
-                got = perception.detect(image)
-                assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), (robot, stage)
-                for d in truth:
-                    near = min(np.linalg.norm(g.grasp_point - d.grasp_point) for g in got if g.object_class == d.object_class)
-                    assert near < 0.005, (robot, d.object_class, near)
+            _agrees_in_every_camera(w, perception, orc, specs, stage)
     finally:
         w.close()
+
+
+def _agrees_in_every_camera(w, perception, orc, specs, stage) -> None:
+    """Every robot's camera: the same classes as the oracle, each grasp point within 5 mm."""
+    present = [(0, 0, _top(w, o), n) for n, o in w.objects.items()]
+    covered = {o.body for n, o in w.objects.items() if _covered(n, _top(w, o), present, specs)}
+    for robot in w.robots:
+        image = RGBDCamera(w, robot, w.cell.camera).capture()
+        truth = [d for d in orc.detect(image) if d.instance_hint not in covered]
+        got = perception.detect(image)
+        assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), (robot, stage)
+        for d in truth:
+            near = min(np.linalg.norm(g.grasp_point - d.grasp_point) for g in got if g.object_class == d.object_class)
+            assert near < 0.005, (robot, d.object_class, near)
 
 
 def _top(w, obj) -> np.ndarray:
@@ -111,15 +116,6 @@ def test_agrees_with_oracle_on_a_generated_pack(perception, cell, pack):
                 gone = (stage >= 1 and name == "Battery_Top") or (stage == 2 and name != "Battery_Top" and name not in bottom) or stage == 3
                 if gone:
                     p.resetBasePositionAndOrientation(o.body, [0.1 * i, 3.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
-            present = [(0, 0, _top(w, o), n) for n, o in w.objects.items()]
-            covered = {o.body for n, o in w.objects.items() if _covered(n, _top(w, o), present, specs)}
-            for robot in w.robots:
-                image = RGBDCamera(w, robot, w.cell.camera).capture()
-                truth = [d for d in orc.detect(image) if d.instance_hint not in covered]
-                got = perception.detect(image)
-                assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), (robot, stage)
-                for d in truth:
-                    near = min(np.linalg.norm(g.grasp_point - d.grasp_point) for g in got if g.object_class == d.object_class)
-                    assert near < 0.005, (robot, d.object_class, near)
+            _agrees_in_every_camera(w, perception, orc, specs, stage)
     finally:
         w.close()
