@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-GENERATOR_VERSION = 1
+GENERATOR_VERSION = 2  # 2: the counts are drawn first and kept while the geometry is redrawn (see Structure)
 REACH_FRACTION = 0.85
 BASE_RADIUS_M = 0.12  # a UR10 base with its cable outlet, plus a little
 WALL_MARGIN_M = 0.02  # free floor between a wall and what stands near it (the cup and tool come down there)
@@ -27,6 +27,7 @@ BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm t
 GAP_M = 0.015  # free floor between two things standing on the tray floor
 CELL_PITCH_M = 0.010  # leaf cells of a stack: 9.5 mm thick, 0.5 mm apart
 MAX_DRAWS = 2000
+GEOMETRY_TRIES = 200  # geometry draws for one structure before a new structure is drawn
 CABLE_MAX_M = 0.24  # the shipped cells' cable bins are 0.26 m inside: a longer cable lies across their walls
 BIN_OVERHANG_M = 0.05  # an object may be this much longer than its bin inside (it rests on the walls, centred)
 
@@ -58,6 +59,24 @@ class Ranges:
     screws_per_cable: tuple[int, int] = (1, 3)
     plates: tuple[int, int] = (0, 3)
     object_yaw_jitter_deg: float = 3.0
+
+
+@dataclass(frozen=True)
+class Structure:
+    """What a pack is made of, drawn before where things lie. Why apart: drawing counts and geometry together
+    and discarding what fails biased the packs towards what fits easily (version 1 made modules in a quarter of
+    the packs and never two); keeping the counts while the geometry is redrawn gives the drawn mix."""
+
+    modules: tuple[tuple[int, ...], ...]  # per module, per cable: how many screws hold it
+    stacks: tuple[int, ...]  # per stack: how many leaf cells
+    plates: int
+
+    @staticmethod
+    def draw(rng: np.random.Generator, r: "Ranges") -> "Structure":
+        n = lambda lo_hi: int(rng.integers(lo_hi[0], lo_hi[1] + 1))  # noqa: E731
+        modules = tuple(tuple(n(r.screws_per_cable) for _ in range(n(r.cables_per_module))) for _ in range(n(r.modules)))
+        stacks = tuple(n(r.cells_per_stack) for _ in range(n(r.stacks)))
+        return Structure(modules, stacks, n(r.plates))
 
 
 class PackGenerationError(RuntimeError):
@@ -123,8 +142,8 @@ def _inside(poly: np.ndarray, half_x: float, half_y: float) -> bool:
 # ------------------------------------------------------------------------------------------------ drawing
 
 
-def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | None:
-    """One candidate pack (pack frame), or None when its parts do not fit the tray."""
+def _draw(rng: np.random.Generator, seed: int, r: Ranges, st: Structure) -> dict[str, Any] | None:
+    """One candidate pack of structure ``st`` (pack frame), or None when its parts do not fit the tray."""
     sx, sy = rng.uniform(*r.tray_x), rng.uniform(*r.tray_y)
     h = r.tray_height
     wall, floor = 0.01, 0.01
@@ -157,7 +176,7 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
 
     obj("Battery_Top", "battery_top", [sx, sy, 0.01], [0.0, 0.0, h + 0.005], mass=1.5, covers=["*"])
     # modules first (the biggest), then the leaf-cell stacks around them
-    n_mod = int(rng.integers(r.modules[0], r.modules[1] + 1))
+    n_mod = len(st.modules)
     screw_n = cable_n = 0
     for m in range(n_mod):
         # a module lies with its long side across the tray's long side (as in the shipped pack), leaving
@@ -166,12 +185,12 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
         mx, my, mh = rng.uniform(*lx), rng.uniform(*ly), rng.uniform(0.03, 0.05)
         at = place(mx, my)
         if at is None:
-            break  # no room for another module: what there is stays
+            return None  # no room for the module: another geometry
         cx, cy, yaw = at
         name = f"Battery_Module_{m + 1}" if n_mod > 1 else "Battery_Module"
         obj(name, "battery_module", [mx, my, mh], [cx, cy, floor + mh / 2], yaw, mass=1.0)
         top = floor + mh
-        n_cab = int(rng.integers(r.cables_per_module[0], r.cables_per_module[1] + 1))
+        n_cab = len(st.modules[m])
         # cables lie across the module's long side, side by side along it
         long_x = mx >= my
         length_max, across = (my if long_x else mx), (mx if long_x else my)
@@ -189,13 +208,13 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
             px, py = cx + c * local[0] - s * local[1], cy + s * local[0] + c * local[1]
             cyaw = yaw + (math.pi / 2 if long_x else 0.0)  # the cable's x runs along its length
             obj(cname, "cable", [length, width, 0.008], [px, py, top + 0.004], cyaw, mass=0.05, covers=[name])
-            n_scr = int(rng.integers(r.screws_per_cable[0], r.screws_per_cable[1] + 1))
+            n_scr = st.modules[m][k]
             along = np.linspace(-length / 2, length / 2, n_scr + 2)[1:-1] if n_scr > 1 else [rng.uniform(-0.3, 0.3) * length / 2]
             for a in along:
                 screw_n += 1
                 ax, ay = px + math.cos(cyaw) * a, py + math.sin(cyaw) * a
                 obj(f"Screw_{screw_n}", "screw", [0.009, 0.012], [ax, ay, top + 0.008 + 0.006], shape="cylinder", mass=0.02, holds=[cname])
-    n_st = int(rng.integers(r.stacks[0], r.stacks[1] + 1))
+    n_st = len(st.stacks)
     cx_, cy_ = rng.uniform(*r.cell_x), rng.uniform(*r.cell_y)
     stack_tops: list[tuple[str, float, float, float, float]] = []  # top cell name, x, y, yaw, top z
     for k in range(n_st):
@@ -205,12 +224,12 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
                 return None
             break  # the tray is full: fewer stacks than drawn
         x, y, yaw = at
-        n = int(rng.integers(r.cells_per_stack[0], r.cells_per_stack[1] + 1))
+        n = st.stacks[k]
         for level in range(1, n + 1):  # level 1 is the top one, as in the shipped pack
             z = floor + 0.005 + CELL_PITCH_M * (n - level)
             obj(f"Leaf_Cell_{k + 1}_{level}", "leaf_cell", [cx_, cy_, 0.0095], [x, y, z], yaw, mass=0.3)
         stack_tops.append((f"Leaf_Cell_{k + 1}_1", x, y, yaw, floor + 0.005 + CELL_PITCH_M * (n - 1) + 0.00475))
-    n_pl = min(int(rng.integers(r.plates[0], r.plates[1] + 1)), len(stack_tops))
+    n_pl = min(st.plates, len(stack_tops))
     for k, si in enumerate(rng.permutation(len(stack_tops))[:n_pl]):
         top_name, x, y, yaw, top = stack_tops[int(si)]
         px, py = rng.uniform(0.05, min(0.11, cx_ - 0.03)), rng.uniform(0.03, min(0.07, cy_ - 0.03))
@@ -345,8 +364,10 @@ def generate_pack_data(seed: int, ranges: Ranges = Ranges(), cells=None) -> dict
     cells = shipped_cells() if cells is None else cells
     rng = np.random.default_rng(np.random.SeedSequence([GENERATOR_VERSION, seed]))
     last: list[str] = []
-    for _ in range(MAX_DRAWS):
-        data = _draw(rng, seed, ranges)
+    for i in range(MAX_DRAWS):
+        if i % GEOMETRY_TRIES == 0:
+            st = Structure.draw(rng, ranges)
+        data = _draw(rng, seed, ranges, st)
         if data is None:
             continue
         last = check_pack(pack_from_data(data, Path(f"generated:{seed}")), cells)

@@ -13,9 +13,9 @@ import pytest
 from bt_disasm.perception.learned.dataset import PACK_COLOUR_SHARE, GeneratorOptions, SceneGenerator, load_dataset, pack_options, write_dataset
 from bt_disasm.perception.learned.evaluate import TruthBuilder, camera_image
 
-# not benchmark packs (100-149) and not training packs (1000-1199): 2006 has a module with cables and screws,
-# two plates on stacks and a turned tray (-7.4 degrees); 2004 has two plates and three cells
-RICH, SMALL = "generated:2006", "generated:2004"
+# not benchmark packs (100-149) and not training packs (1000-1199): 2001 has a module with three cables and seven
+# screws, two plates on stacks and a turned tray (12.2 degrees); 2025 has two plates, seven cells and no module
+RICH, SMALL = "generated:2001", "generated:2025"
 
 
 @pytest.fixture(scope="module")

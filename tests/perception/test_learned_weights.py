@@ -94,8 +94,8 @@ def _top(w, obj) -> np.ndarray:
     return np.array(pos) + np.array(p.getMatrixFromQuaternion(q)).reshape(3, 3)[:, 2] * obj.spec.half_height
 
 
-# generated packs the weights never saw (not the benchmark's 100-149, not training's 1000-1199): 2006 has a module
-# with cables and screws, plates on stacks and a turned tray; 2010 fifteen cells in stacks of up to five
+# generated packs the weights never saw (not the benchmark's 100-149, not training's 1000-1199): 2006 has two
+# modules, a cable held by a screw and a plate on a stack; 2010 eight cells, two plates and a tray turned -11.6 degrees
 @pytest.mark.parametrize("cell,pack", [("ur10_x2", "generated:2006"), ("ur10_x3", "generated:2010")])
 def test_agrees_with_oracle_on_a_generated_pack(perception, cell, pack):
     w = World(load_cell(cell), load_pack(pack))
