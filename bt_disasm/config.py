@@ -11,10 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from .coordination.params import CoordinationParams
-from .resources import resolve_named
 
 # The paper's class priority (section 3.2.2): cover, screws, cables, plates, modules, leaf cells.
 DEFAULT_CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
@@ -82,6 +79,7 @@ class CellConfig:
     lift_height_m: float = 0.12
     drop_clearance_m: float = 0.10  # tool height above the bin walls at release
     coordination: CoordinationParams = field(default_factory=CoordinationParams)  # the cell's `coordination:` block
+    source: Any = field(default=None, compare=False, repr=False)  # validation.Source: where each field was written
 
     def robot(self, name: str) -> RobotConfig:
         for r in self.robots:
@@ -150,6 +148,7 @@ class PackConfig:
     objects: tuple[ObjectSpec, ...]
     zones: tuple[ZoneConfig, ...] = field(default_factory=tuple)
     yaw: float = 0.0  # radians: the whole pack (tray and objects) turned about the origin's vertical
+    source: Any = field(default=None, compare=False, repr=False)  # validation.Source: where each field was written
 
     @property
     def tray_top_z(self) -> float:
@@ -229,19 +228,17 @@ class _Reader:
         return _Reader(self.path, data, f"{self.where}.{key}" if self.where else key)
 
 
-def _load_yaml(path: Path) -> Any:
-    try:
-        return yaml.safe_load(path.read_text())
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        loc = f":{mark.line + 1}:{mark.column + 1}" if mark else ""
-        raise ConfigError(f"{path}{loc}: invalid YAML: {getattr(e, 'problem', e)}") from None
-
-
 def load_cell(value: str | Path) -> CellConfig:
-    """Load a cell by path or shipped name (``ur10_x2``)."""
-    path = resolve_named(value, "cells")
-    r = _Reader(path, _load_yaml(path))
+    """Load a cell by path or shipped name (``ur10_x2``), checked by :mod:`bt_disasm.validation` first (every
+    key, type, range and the cell's geometry; all problems at once, raised as ``InputError``, a ConfigError)."""
+    from .validation import load_cell_checked
+
+    return load_cell_checked(value)
+
+
+def cell_from_data(data: Any, path: Path) -> CellConfig:
+    """A cell from its YAML mapping (already validated, or the type errors are raised one at a time)."""
+    r = _Reader(path, data)
     robots = []
     for i, rd in enumerate(r.get("robots", kind=list)):
         rr = r.sub(f"robots[{i}]", rd)
@@ -322,14 +319,10 @@ def _pack_to_world(origin, yaw: float, x: float, y: float, z: float) -> tuple[fl
 
 def load_pack(value: str | Path) -> PackConfig:
     """Load a pack by path, shipped name (``nissan_env200``) or ``generated:SEED`` (made by the pack generator,
-    the same pack for the same seed)."""
-    if isinstance(value, str) and value.startswith(GENERATED_PREFIX):
-        from .packgen import generate_pack_data, parse_generated
+    the same pack for the same seed), checked by :mod:`bt_disasm.validation` first (as :func:`load_cell`)."""
+    from .validation import load_pack_checked
 
-        seed = parse_generated(value)
-        return pack_from_data(generate_pack_data(seed), Path(value))
-    path = resolve_named(value, "packs")
-    return pack_from_data(_load_yaml(path), path)
+    return load_pack_checked(value)
 
 
 def pack_from_data(data: Any, path: Path) -> PackConfig:

@@ -19,16 +19,17 @@ from typing import Any
 import numpy as np
 import yaml
 
+from .validation.geometry import inside as _inside  # the shapes are shared with the validator
+from .validation.geometry import overlap as _overlap
+from .validation.geometry import rect as _rect
+
 GENERATOR_VERSION = 1
 REACH_FRACTION = 0.85
-BASE_RADIUS_M = 0.12  # a UR10 base with its cable outlet, plus a little
 WALL_MARGIN_M = 0.02  # free floor between a wall and what stands near it (the cup and tool come down there)
-BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm thick)
 GAP_M = 0.015  # free floor between two things standing on the tray floor
 CELL_PITCH_M = 0.010  # leaf cells of a stack: 9.5 mm thick, 0.5 mm apart
 MAX_DRAWS = 2000
 CABLE_MAX_M = 0.24  # the shipped cells' cable bins are 0.26 m inside: a longer cable lies across their walls
-BIN_OVERHANG_M = 0.05  # an object may be this much longer than its bin inside (it rests on the walls, centred)
 
 COLORS = {
     "battery_top": [0.25, 0.55, 0.85, 1],
@@ -96,28 +97,6 @@ def parse_pack_list(value: str) -> list[str]:
 
 
 # ------------------------------------------------------------------------------------------------ geometry
-
-
-def _rect(cx: float, cy: float, sx: float, sy: float, yaw: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
-    return half @ np.array([[c, -s], [s, c]]).T + np.array([cx, cy])
-
-
-def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    """Do two convex polygons overlap (separating axis test)?"""
-    for poly in (a, b):
-        for i in range(len(poly)):
-            edge = poly[(i + 1) % len(poly)] - poly[i]
-            axis = np.array([-edge[1], edge[0]])
-            pa, pb = a @ axis, b @ axis
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
-                return False
-    return True
-
-
-def _inside(poly: np.ndarray, half_x: float, half_y: float) -> bool:
-    return bool(np.all(np.abs(poly[:, 0]) <= half_x) and np.all(np.abs(poly[:, 1]) <= half_y))
 
 
 # ------------------------------------------------------------------------------------------------ drawing
@@ -232,65 +211,13 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges) -> dict[str, Any] | No
 
 
 def check_pack(pack, cells) -> list[str]:
-    """Why ``pack`` (a PackConfig) is no good for ``cells`` (CellConfigs); empty when it is."""
-    from .config import reach_report
+    """Why ``pack`` (a PackConfig) is no good for ``cells`` (CellConfigs); empty when it is. The rules are the
+    validator's (:mod:`bt_disasm.validation.geometry`), in every cell at the generator's reach fraction."""
+    from .validation import geometry
 
-    problems: list[str] = []
-    specs = {o.name: o for o in pack.objects}
-    # covers and holds: known names, and no cycle (what must come off first never waits on itself)
-    after: dict[str, set[str]] = {n: set() for n in specs}  # object -> objects that must go before it
-    for o in pack.objects:
-        for c in o.covers:
-            for n in specs if c == "*" else [c]:
-                if n != o.name:
-                    after[n].add(o.name)
-        for held in o.holds:
-            after[held].add(o.name)
-    state: dict[str, int] = {}
-
-    def cyclic(n: str) -> bool:
-        state[n] = 1
-        for m in after[n]:
-            if state.get(m) == 1 or (m not in state and cyclic(m)):
-                return True
-        state[n] = 2
-        return False
-
-    if any(n not in state and cyclic(n) for n in specs):
-        problems.append("covers/holds form a cycle")
-    # objects standing on the same level must not overlap; everything inside the tray's inner walls
-    hx, hy = pack.tray.outer[0] / 2 - pack.tray.wall, pack.tray.outer[1] / 2 - pack.tray.wall
-    polys = {}
-    for o in pack.objects:
-        fx, fy = o.footprint
-        polys[o.name] = _rect(o.xyz[0], o.xyz[1], fx, fy, o.yaw)
-        if o.object_class != "battery_top" and not _inside(polys[o.name], hx, hy):
-            problems.append(f"{o.name} is not inside the tray")
-    for i, a in enumerate(pack.objects):
-        for b in pack.objects[i + 1 :]:
-            za = (a.xyz[2] - a.half_height, a.xyz[2] + a.half_height)
-            zb = (b.xyz[2] - b.half_height, b.xyz[2] + b.half_height)
-            # (sizes and positions are written to 0.1 mm: things that touch may seem to overlap by that much)
-            if za[0] < zb[1] - 2e-4 and zb[0] < za[1] - 2e-4 and _overlap(polys[a.name], polys[b.name]):
-                problems.append(f"{a.name} and {b.name} overlap")
-    tray = np.array(pack.tray_corners())
+    problems = [p.message for p in geometry.pack_problems(pack)]
     for cell in cells:
-        for b in cell.bins:
-            if _overlap(tray, _rect(b.center[0], b.center[1], b.size[0] + 0.02 + 2 * BIN_CLEARANCE_M, b.size[1] + 0.02 + 2 * BIN_CLEARANCE_M, 0.0)):
-                problems.append(f"the tray overlaps {cell.name}'s bin {b.name}")
-        for rb in cell.robots:
-            base = _rect(rb.base_xyz[0], rb.base_xyz[1], 2 * BASE_RADIUS_M, 2 * BASE_RADIUS_M, 0.0)
-            if _overlap(tray, base):
-                problems.append(f"the tray overlaps {cell.name}'s base of {rb.name}")
-        reach = reach_report(cell, pack, REACH_FRACTION)
-        for o in pack.objects:
-            if not any(cell.has_bin(r, o.object_class) for r in reach[o.name]):
-                problems.append(f"in {cell.name} no robot with a bin for {o.object_class} reaches {o.name}")
-            fx, fy = sorted(o.footprint, reverse=True)
-            for b in cell.bins:
-                bx, by = sorted(b.size[:2], reverse=True)
-                if b.object_class == o.object_class and (fx > bx + BIN_OVERHANG_M or fy > by + BIN_OVERHANG_M):
-                    problems.append(f"{o.name} ({fx:.2f} x {fy:.2f} m) does not fit {cell.name}'s bin {b.name}")
+        problems += [p.message for p in geometry.cell_pack_problems(cell, pack, REACH_FRACTION)]
     if not problems:  # the costlier check last: the arms at home clear of the tray and the cover
         problems += _home_clearance(pack, cells)
     return problems

@@ -1,0 +1,133 @@
+"""Cell and pack files checked like tree files, before any world is built.
+
+Every problem is a :class:`~bt_disasm.treefile.diagnostics.Diagnostic` printed as
+``FILE:LINE:COL: error: message (hint: ...)``, and all of a file's problems come at once. The checks, in order:
+
+1. the file reads as UTF-8 (an invalid byte is reported at its line and column) and parses as YAML, with no
+   key given twice (:mod:`.source`);
+2. every key is known (a near miss gets a did-you-mean), every value has its type (a bool is not a number)
+   and its range (sizes and distances finite and > 0, rates > 0, camera size > 0, scalings in (0, 1]),
+   covers/holds name objects of the pack (:mod:`.schema`);
+3. the geometry of each file alone: bases apart and on the table, bins apart; covers/holds acyclic, objects
+   inside the tray, resting on the floor or on another object, not overlapping (:mod:`.geometry`);
+4. the cell and the pack together (:func:`check_together`): the tray clear of the bins and bases, every object
+   within reach (the cell's ``coordination.reach_fraction``, 85 %) of a robot with a bin for its class, and it
+   fits that bin.
+
+The tree file is checked by :mod:`bt_disasm.treefile` against the cell's robots. ``bt-disasm validate --cell C
+--pack P [TREE]`` runs all of it and nothing else; ``bt-disasm run`` runs it before building the world.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from ..config import GENERATED_PREFIX, ConfigError, cell_from_data, pack_from_data
+from ..resources import resolve_named
+from ..treefile.diagnostics import Diagnostic, Location, sorted_diagnostics
+from . import geometry, schema
+from .source import Source, load_source, parse_yaml
+
+if TYPE_CHECKING:
+    from ..config import CellConfig, PackConfig
+
+
+class InputError(ConfigError):
+    """One or more problems in the cell, the pack or how they fit; ``errors`` holds all of them."""
+
+    def __init__(self, errors: Iterable[Diagnostic]) -> None:
+        self.errors: list[Diagnostic] = sorted_diagnostics(errors)
+        super().__init__("\n".join(str(e) for e in self.errors))
+
+
+def _diagnostics(problems: Iterable[geometry.Problem], sources: dict[str, Source | None], names: dict[str, str]) -> list[Diagnostic]:
+    out = []
+    for p in problems:
+        src = sources.get(p.file)
+        loc = src.at(p.where) if src is not None else Location(names[p.file], 1, 1)
+        out.append(Diagnostic.at(loc, p.message, p.hint))
+    return out
+
+
+def _resolve(value: str | Path, kind: str) -> Path:
+    try:
+        return resolve_named(value, kind)
+    except FileNotFoundError as e:
+        raise InputError([Diagnostic(str(value), 1, 1, str(e), "give a file path or a shipped name")]) from None
+
+
+def load_cell_checked(value: str | Path) -> CellConfig:
+    """The cell named by ``value`` (a path or a shipped name), or :class:`InputError` with every problem."""
+    path = _resolve(value, "cells")
+    src = load_source(path)
+    if not src.errors:
+        schema.check_cell(src)
+    if src.errors:
+        raise InputError(src.errors)
+    cell = cell_from_data(src.data, path)
+    cell = _with_source(cell, src)
+    errors = _diagnostics(geometry.cell_problems(cell), {"cell": src}, {"cell": str(path)})
+    if errors:
+        raise InputError(errors)
+    return cell
+
+
+def pack_source(value: str | Path) -> tuple[Source, Path]:
+    """The pack file's data with positions; a generated pack is read from the text ``pack generate`` writes."""
+    if isinstance(value, str) and value.startswith(GENERATED_PREFIX):
+        from ..packgen import PackGenerationError, generate_pack_data, pack_yaml, parse_generated
+
+        try:
+            data = generate_pack_data(parse_generated(value))
+        except (ValueError, PackGenerationError) as e:
+            raise InputError([Diagnostic(value, 1, 1, str(e))]) from None
+        return parse_yaml(pack_yaml(data), value), Path(value)
+    path = _resolve(value, "packs")
+    return load_source(path), path
+
+
+def load_pack_checked(value: str | Path) -> PackConfig:
+    """The pack named by ``value`` (a path, a shipped name or ``generated:SEED``), or :class:`InputError`."""
+    src, path = pack_source(value)
+    if not src.errors:
+        schema.check_pack(src)
+    if src.errors:
+        raise InputError(src.errors)
+    pack = _with_source(pack_from_data(src.data, path), src)
+    problems = geometry.pack_problems(pack) + geometry.placement_problems(pack)
+    errors = _diagnostics(problems, {"pack": src}, {"pack": str(path)})
+    if errors:
+        raise InputError(errors)
+    return pack
+
+
+def check_together(cell: CellConfig, pack: PackConfig) -> list[Diagnostic]:
+    """Problems of this pack in this cell (tray clear of bins and bases, reach, a bin for every class)."""
+    problems = geometry.cell_pack_problems(cell, pack, cell.coordination.reach_fraction)
+    return _diagnostics(problems, {"cell": cell.source, "pack": pack.source},
+                        {"cell": str(cell.path), "pack": str(pack.path)})
+
+
+def load_inputs(cell: str | Path, pack: str | Path) -> tuple[CellConfig | None, PackConfig | None, list[Diagnostic]]:
+    """Both files, each checked alone and, when both are good, together; every problem of both in one list."""
+    errors: list[Diagnostic] = []
+    c = p = None
+    try:
+        c = load_cell_checked(cell)
+    except InputError as e:
+        errors += e.errors
+    try:
+        p = load_pack_checked(pack)
+    except InputError as e:
+        errors += e.errors
+    if c is not None and p is not None:
+        errors += check_together(c, p)
+    return c, p, errors
+
+
+def _with_source(config, src: Source):
+    import dataclasses
+
+    return dataclasses.replace(config, source=src)

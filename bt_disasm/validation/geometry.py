@@ -1,0 +1,277 @@
+"""Geometry checks of a cell, a pack and the two together, shared by the validator and the pack generator.
+
+Why shared: the generator draws packs until one passes ``packgen.check_pack``; a user's pack file must pass the
+same rules (and a few more, :func:`placement_problems`), and a generated pack must pass the validator. Each
+:class:`Problem` names the file (cell or pack) and the path of the field it is about, so the validator can
+print it at that field's line.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from ..config import CellConfig, PackConfig
+
+BASE_RADIUS_M = 0.12  # a UR10 base with its cable outlet, plus a little
+BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm thick)
+BIN_WALL_M = 0.01  # a bin's walls stand outside its inner size
+BIN_OVERHANG_M = 0.05  # an object may be this much longer than its bin inside (it rests on the walls, centred)
+REST_TOLERANCE_M = 0.005  # an object's bottom this far above what is under it still rests on it
+TOUCH_M = 2e-4  # sizes and positions are written to 0.1 mm: things that touch may seem to overlap by that much
+UR10_REACH_M = 1.3
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One geometric problem: ``file`` is "cell" or "pack", ``where`` the path of the field it is about."""
+
+    file: str
+    where: tuple
+    message: str
+    hint: str = ""
+
+
+# ------------------------------------------------------------------------------------------------ shapes
+
+
+def rect(cx: float, cy: float, sx: float, sy: float, yaw: float) -> np.ndarray:
+    """The corners of an sx x sy rectangle centred at (cx, cy), turned by yaw."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
+    return half @ np.array([[c, -s], [s, c]]).T + np.array([cx, cy])
+
+
+def overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Do two convex polygons overlap (separating axis test)?"""
+    for poly in (a, b):
+        for i in range(len(poly)):
+            edge = poly[(i + 1) % len(poly)] - poly[i]
+            axis = np.array([-edge[1], edge[0]])
+            pa, pb = a @ axis, b @ axis
+            if pa.max() <= pb.min() or pb.max() <= pa.min():
+                return False
+    return True
+
+
+def inside(poly: np.ndarray, half_x: float, half_y: float) -> bool:
+    return bool(np.all(np.abs(poly[:, 0]) <= half_x) and np.all(np.abs(poly[:, 1]) <= half_y))
+
+
+def bin_rect(b, margin: float = 0.0) -> np.ndarray:
+    """A bin's outer walls (plus ``margin`` all round) in world x, y."""
+    return rect(b.center[0], b.center[1], b.size[0] + 2 * BIN_WALL_M + 2 * margin, b.size[1] + 2 * BIN_WALL_M + 2 * margin, 0.0)
+
+
+def base_rect(rb) -> np.ndarray:
+    return rect(rb.base_xyz[0], rb.base_xyz[1], 2 * BASE_RADIUS_M, 2 * BASE_RADIUS_M, 0.0)
+
+
+def footprints(pack: PackConfig) -> dict[str, np.ndarray]:
+    """Each object's footprint in the pack frame."""
+    return {o.name: rect(o.xyz[0], o.xyz[1], *o.footprint, o.yaw) for o in pack.objects}
+
+
+# ------------------------------------------------------------------------------------------------ cell alone
+
+
+def cell_problems(cell: CellConfig) -> list[Problem]:
+    """Bases apart, bins apart and off the bases, everything on the table."""
+    out: list[Problem] = []
+    robots, bins = list(cell.robots), list(cell.bins)
+    tx, ty = cell.table_size[0] / 2, cell.table_size[1] / 2
+    for j, b in enumerate(robots):
+        for a in robots[:j]:
+            d = math.dist(a.base_xyz[:2], b.base_xyz[:2])
+            if d < 2 * BASE_RADIUS_M:
+                out.append(Problem("cell", ("robots", j, "base_xyz"),
+                                   f"the base of {b.name} is {d:.2f} m from the base of {a.name}: they overlap",
+                                   f"UR10 bases need {2 * BASE_RADIUS_M:.2f} m between their centres"))
+        if abs(b.base_xyz[0]) > tx or abs(b.base_xyz[1]) > ty:
+            out.append(Problem("cell", ("robots", j, "base_xyz"), f"the base of {b.name} is not on the table",
+                               f"the table is {cell.table_size[0]} x {cell.table_size[1]} m, centred at 0, 0 (table_size)"))
+    for j, b in enumerate(bins):
+        for a in bins[:j]:
+            # walls may touch or be shared; a wall standing in another bin's inside may not
+            inner_a, inner_b = bin_rect(a, -BIN_WALL_M - TOUCH_M), bin_rect(b, -BIN_WALL_M - TOUCH_M)
+            if overlap(bin_rect(a), inner_b) or overlap(inner_a, bin_rect(b)):
+                out.append(Problem("cell", ("bins", j, "center"), f"bin {b.name} overlaps bin {a.name}",
+                                   f"bins have {BIN_WALL_M * 100:.0f} cm walls outside their inner size"))
+        for rb in robots:
+            if overlap(bin_rect(b), base_rect(rb)):
+                out.append(Problem("cell", ("bins", j, "center"), f"bin {b.name} stands on the base of {rb.name}"))
+        if abs(b.center[0]) > tx or abs(b.center[1]) > ty:
+            out.append(Problem("cell", ("bins", j, "center"), f"bin {b.name} is not on the table",
+                               f"the table is {cell.table_size[0]} x {cell.table_size[1]} m, centred at 0, 0 (table_size)"))
+    return out
+
+
+# ------------------------------------------------------------------------------------------------ pack alone
+
+
+def order_cycle(pack: PackConfig) -> list[str] | None:
+    """A cycle of "must go before" (covers and holds), as object names, or None."""
+    specs = {o.name: o for o in pack.objects}
+    before: dict[str, list[str]] = {n: [] for n in specs}  # object -> objects that must go before it
+    for o in pack.objects:
+        for c in o.covers:
+            for n in specs if c == "*" else [c]:
+                if n != o.name and n in before:
+                    before[n].append(o.name)
+        for held in o.holds:
+            if held in before:
+                before[held].append(o.name)
+    state: dict[str, int] = {}
+    stack: list[str] = []
+
+    def visit(n: str) -> list[str] | None:
+        state[n] = 1
+        stack.append(n)
+        for m in before[n]:
+            if state.get(m) == 1:
+                return stack[stack.index(m):] + [m]
+            if m not in state:
+                found = visit(m)
+                if found:
+                    return found
+        state[n] = 2
+        stack.pop()
+        return None
+
+    for n in specs:
+        if n not in state:
+            found = visit(n)
+            if found:
+                return found
+    return None
+
+
+def pack_problems(pack: PackConfig) -> list[Problem]:
+    """The generator's pack rules: covers/holds acyclic, nothing but the cover outside the inner walls, no two
+    objects of one level overlapping."""
+    out: list[Problem] = []
+    index = {o.name: i for i, o in enumerate(pack.objects)}
+    cycle = order_cycle(pack)
+    if cycle:
+        first = pack.objects[index[cycle[1]]]
+        rel = "holds" if cycle[0] in first.holds else "covers"
+        out.append(Problem("pack", ("objects", index[cycle[1]], rel),
+                           f"covers/holds form a cycle: {' -> '.join(reversed(cycle))} (each must go before the next)",
+                           "an object cannot, through what it covers or holds, have to go before itself"))
+    hx, hy = pack.tray.outer[0] / 2 - pack.tray.wall, pack.tray.outer[1] / 2 - pack.tray.wall
+    polys = footprints(pack)
+    for i, o in enumerate(pack.objects):
+        if o.object_class != "battery_top" and not inside(polys[o.name], hx, hy):
+            out.append(Problem("pack", ("objects", i, "xyz"), f"{o.name} is not inside the tray",
+                               f"the tray's inside is {2 * hx:.3f} x {2 * hy:.3f} m about the pack origin"))
+    for i, a in enumerate(pack.objects):
+        for j in range(i + 1, len(pack.objects)):
+            b = pack.objects[j]
+            za = (a.xyz[2] - a.half_height, a.xyz[2] + a.half_height)
+            zb = (b.xyz[2] - b.half_height, b.xyz[2] + b.half_height)
+            if za[0] < zb[1] - TOUCH_M and zb[0] < za[1] - TOUCH_M and overlap(polys[a.name], polys[b.name]):
+                out.append(Problem("pack", ("objects", j, "xyz"), f"{a.name} and {b.name} overlap"))
+    return out
+
+
+def placement_problems(pack: PackConfig) -> list[Problem]:
+    """What the generator never draws but a file may say: an object below the floor, floating, or (the cover)
+    wider than the tray."""
+    out: list[Problem] = []
+    polys = footprints(pack)
+    floor, top = pack.tray.floor, pack.tray.outer[2]
+    hx, hy = pack.tray.outer[0] / 2, pack.tray.outer[1] / 2
+    ix, iy = hx - pack.tray.wall, hy - pack.tray.wall
+    for i, o in enumerate(pack.objects):
+        bottom = o.xyz[2] - o.half_height
+        where = ("objects", i, "xyz")
+        if bottom < floor - TOUCH_M:
+            out.append(Problem("pack", where, f"{o.name} reaches below the tray floor: its bottom is at "
+                               f"z = {bottom:.4f} m, the floor's top at {floor:.4f} m",
+                               "xyz is the object's centre: z = floor + half its height stands it on the floor"))
+            continue
+        if not inside(polys[o.name], hx + TOUCH_M, hy + TOUCH_M):
+            out.append(Problem("pack", where, f"{o.name} is not inside the tray's footprint",
+                               f"the tray is {2 * hx:.3f} x {2 * hy:.3f} m about the pack origin"))
+            continue
+        supports = [floor]
+        if not inside(polys[o.name], ix, iy):
+            supports.append(top)  # it reaches over the walls: it may rest on them
+        for other in pack.objects:
+            if other is not o and overlap(polys[o.name], polys[other.name]):
+                supports.append(other.xyz[2] + other.half_height)
+        under = max((s for s in supports if s <= bottom + REST_TOLERANCE_M), default=floor)
+        if bottom - under > REST_TOLERANCE_M:
+            out.append(Problem("pack", where, f"{o.name} floats: its bottom (z = {bottom:.4f} m) is "
+                               f"{(bottom - under) * 1000:.0f} mm above what is under it (z = {under:.4f} m)",
+                               "objects fall when the simulation starts; set z to rest it on the floor or an object"))
+    return out
+
+
+# ------------------------------------------------------------------------------------------------ cell and pack
+
+
+def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.85) -> list[Problem]:
+    """The tray clear of the cell's bins and bases; every object within ``fraction`` of the reach of a robot with
+    a bin for its class; every object fits its class's bins."""
+    from ..config import SHOULDER_Z_M, reach_report
+
+    out: list[Problem] = []
+    tray = np.array(pack.tray_corners())
+    for i, b in enumerate(cell.bins):
+        if overlap(tray, bin_rect(b, BIN_CLEARANCE_M)):
+            out.append(Problem("cell", ("bins", i, "center"), f"the tray overlaps {cell.name}'s bin {b.name}",
+                               f"the tray of pack {pack.name} covers x {_span(tray[:, 0])}, y {_span(tray[:, 1])} m"))
+    for i, rb in enumerate(cell.robots):
+        if overlap(tray, base_rect(rb)):
+            out.append(Problem("cell", ("robots", i, "base_xyz"), f"the tray overlaps {cell.name}'s base of {rb.name}",
+                               f"the tray of pack {pack.name} covers x {_span(tray[:, 0])}, y {_span(tray[:, 1])} m"))
+    reach = reach_report(cell, pack, fraction)
+    limit = fraction * UR10_REACH_M
+    bins_of = {c: [b.robot for b in cell.bins if b.object_class == c] for c in pack.classes}
+    no_bin: set[str] = set()
+    for i, o in enumerate(pack.objects):
+        if any(cell.has_bin(r, o.object_class) for r in reach[o.name]):
+            pass
+        elif not bins_of.get(o.object_class):
+            if o.object_class not in no_bin:
+                no_bin.add(o.object_class)
+                members = [x.name for x in pack.objects if x.object_class == o.object_class]
+                out.append(Problem("pack", ("objects", i, "class"),
+                                   f"in {cell.name} no robot has a bin for class '{o.object_class}' "
+                                   f"({len(members)} object{'s' if len(members) != 1 else ''}: {', '.join(members[:4])}"
+                                   f"{', ...' if len(members) > 4 else ''})",
+                                   f"the cell's bins hold: {', '.join(sorted({b.object_class for b in cell.bins}))}"))
+        elif not reach[o.name]:
+            x, y, z = pack.world_xyz(o)
+            dists = {rb.name: math.dist((x, y, z + o.half_height), (*rb.base_xyz[:2], rb.base_xyz[2] + SHOULDER_Z_M))
+                     for rb in cell.robots}
+            near = min(dists, key=dists.__getitem__)
+            out.append(Problem("pack", ("objects", i, "xyz"),
+                               f"in {cell.name} no robot reaches {o.name}: its top is {dists[near]:.2f} m from the "
+                               f"nearest shoulder ({near}), over {fraction:.0%} of the UR10's {UR10_REACH_M} m "
+                               f"({limit:.3f} m)", "move it (or the pack's origin) towards the robots"))
+        else:
+            out.append(Problem("pack", ("objects", i, "class"),
+                               f"in {cell.name} no robot with a bin for {o.object_class} reaches {o.name}",
+                               f"it is reached by {', '.join(reach[o.name])}; the {o.object_class} bins belong to "
+                               f"{', '.join(sorted(set(bins_of[o.object_class])))}"))
+        fx, fy = sorted(o.footprint, reverse=True)
+        for b in cell.bins:
+            bx, by = sorted(b.size[:2], reverse=True)
+            if b.object_class == o.object_class and (fx > bx + BIN_OVERHANG_M or fy > by + BIN_OVERHANG_M):
+                out.append(Problem("pack", ("objects", i, "size"),
+                                   f"{o.name} ({fx:.2f} x {fy:.2f} m) does not fit {cell.name}'s bin {b.name}",
+                                   f"the bin is {bx:.2f} x {by:.2f} m inside; an object may overhang it by "
+                                   f"{BIN_OVERHANG_M * 100:.0f} cm"))
+    return out
+
+
+def _span(values: Iterable[float]) -> str:
+    v = list(values)
+    return f"{min(v):.2f} to {max(v):.2f}"
