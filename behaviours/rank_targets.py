@@ -24,6 +24,7 @@ class RankTargets(DisasmBehaviour):
     nearest first); ``physical`` makes every uncovered object a candidate, ordered by the physical cost (see
     ``PhysicalCost``). A robot only takes objects it has a bin for."""
 
+    PORT_CHOICES = {"precedence": ("class", "physical")}  # checked by the tree validator (the port is a str)
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
         "reach_fraction": PortInformation(

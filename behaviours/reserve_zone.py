@@ -11,6 +11,7 @@ from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
 class ReserveZone(DisasmBehaviour):
     """Claim the target (FAILURE if another robot has it) and the listed zones (RUNNING while they are taken)."""
 
+    PORT_CHOICES = {"hold": ("until_exit", "until_home")}  # checked by the tree validator (the port is a str)
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
         "target": TARGET_IN,

@@ -17,11 +17,15 @@ if TYPE_CHECKING:
 
 EXIT_CODES = """\
 exit status:
-  0    success (run: every object removed and no collision; validate: every file valid)
-  1    run: the episode ended without removing every object, or with a collision;
+  0    success (run: every object in its right bin and no collision, the report's
+       "complete": true; validate: every file valid)
+  1    run: the episode ended otherwise (an object left, held, dropped or in a wrong bin,
+       a collision, the time limit, a stall; the report gives a reason per object);
        perception eval: the accuracy targets were not met
-  2    usage error, or a tree, cell, pack or plugin that cannot be used (the message says where)
-  130  interrupted (Ctrl-C)
+  2    usage error, or a tree, cell, pack, plugin or output path that cannot be used
+       (the message says where; checked before the run starts)
+  130  interrupted (Ctrl-C or SIGTERM): the run stops at the next tick, the report
+       (status INTERRUPTED) is written and the recording closed
 """
 
 
@@ -49,6 +53,12 @@ def _run(args: argparse.Namespace) -> int:
         pacer = RealtimePacer(args.realtime) if args.realtime is not None else None
     except ValueError as e:
         err.print(f"error: {e}", style="red", markup=False)
+        return 2
+    from .validation.options import output_problem
+
+    problem = output_problem(Path(args.report), "--report")
+    if problem:
+        err.print(f"error: {problem}", style="red", markup=False)
         return 2
     opts = RunOptions(
         overrides=overrides,
@@ -104,8 +114,22 @@ def _run(args: argparse.Namespace) -> int:
 
                 stats = RunStats()
                 episode.tree.visitors.append(stats)
+            from .interrupt import stop_on_signal
+
+            out = Path(args.report)
+
+            def write_report(rep: dict) -> None:
+                out.parent.mkdir(parents=True, exist_ok=True)
+                out.write_text(json.dumps(rep, indent=2))
+
+            episode.on_report = write_report
+
+            def stop(name: str) -> None:
+                episode.stop_reason = name
+
             try:
-                report = episode.run()
+                with stop_on_signal(stop, lambda m: err.print(m, style="yellow", markup=False, highlight=False)):
+                    report = episode.run()
             finally:
                 if server is not None:
                     server.update()
@@ -116,18 +140,23 @@ def _run(args: argparse.Namespace) -> int:
         return 2
     if not args.quiet:
         print_report(report, console)
+    else:
+        from .outcome import end_message
+
+        if end_message(report):
+            err.print(end_message(report), style="red", markup=False, highlight=False)
     if stats is not None:
         from .treefile.render import text_tree
 
         console.print(text_tree(episode.tree.root, stats=stats), markup=False, highlight=False)
-    out = Path(args.report)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(report, indent=2))
     console.print(f"report: {out}")
-    if opts.rrd is not None:
+    if report.get("recording_error"):
+        err.print(f"error: the recording could not be closed: {report['recording_error']}", style="red", markup=False)
+    elif opts.rrd is not None:
         console.print(f"recording: {opts.rrd}   (open it with: rerun {opts.rrd})")
-    ok = report["removed"] == report["total"] and report["collisions"] == 0
-    return 0 if ok else 1
+    if report["status"] == "INTERRUPTED":
+        return 130
+    return 0 if report["complete"] else 1
 
 
 def _groot2_server(episode: Episode, opts: RunOptions, port: int) -> Groot2Server:

@@ -18,7 +18,7 @@ import numpy as np
 import py_trees
 
 from . import behaviours as _behaviours  # noqa: F401  (importing registers the node types)
-from .config import CellConfig, PackConfig, load_cell, load_pack
+from .config import CellConfig, ConfigError, PackConfig
 from .coordination import Coordinator
 from .monitor import SafetyMonitor
 from .perception.oracle import OraclePerception
@@ -66,8 +66,20 @@ class Episode:
     def __init__(self, opts: RunOptions, on_tick: Callable[[TickInfo], None] | None = None):
         self.opts = opts
         self.on_tick = on_tick
-        self.cell: CellConfig = load_cell(opts.cell)
-        self.pack: PackConfig = load_pack(opts.pack)
+        self.on_report: Callable[[dict], None] | None = None  # called with the report before the recording closes
+        self.stop_reason: str | None = None  # set (e.g. by a signal handler) to end the run at the next tick
+        self.downed: set[str] = set()  # robots out of the run (none yet: faults come later)
+        from .validation import InputError, load_inputs
+        from .validation.options import option_problems
+
+        problems = option_problems(opts)
+        if problems:
+            raise ConfigError("\n".join(f"error: {m}" for m in problems))
+        cell, pack, errors = load_inputs(opts.cell, opts.pack)  # every file problem at once, before any world
+        if errors:
+            raise InputError(errors)
+        self.cell: CellConfig = cell  # type: ignore[assignment]
+        self.pack: PackConfig = pack  # type: ignore[assignment]
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
             self.cell = dataclasses.replace(self.cell, perception=opts.perception)
@@ -106,8 +118,8 @@ class Episode:
         popts = PlannerOptions(planner=planner, time_limit_s=5.0 if ao or checks else 0.5, attempts=2, max_validity_checks=checks)
         mopts = MotionOptions(
             planner=popts,
-            velocity_scaling=opts.velocity_scaling or self.cell.velocity_scaling,
-            acceleration_scaling=opts.acceleration_scaling or self.cell.acceleration_scaling,
+            velocity_scaling=self.cell.velocity_scaling if opts.velocity_scaling is None else opts.velocity_scaling,
+            acceleration_scaling=self.cell.acceleration_scaling if opts.acceleration_scaling is None else opts.acceleration_scaling,
             acceleration_rad_s2=self.cell.acceleration_rad_s2,
             safety_distance_m=self.cell.safety_distance_m,
         )
@@ -162,6 +174,7 @@ class Episode:
         n_stops = 0
         self.stall: dict | None = None
         coordinator = self.services.coordinator
+        self.end = "tree"
         while True:
             self.tree.tick()
             status = self.tree.root.status
@@ -175,8 +188,14 @@ class Episode:
                 self.stall = coordinator.stall_report(w.time, self._tips(workers))
                 self.services.log("ERROR", f"stall: {self.stall['message']}")
                 status = py_trees.common.Status.FAILURE
+                self.end = "stall"
+                break
+            if self.stop_reason is not None:
+                self.services.log("WARN", f"run stopped: {self.stop_reason}")
+                self.end = "interrupted"
                 break
             if w.time >= self.opts.time_limit_s:
+                self.end = "time limit"
                 break
             t_before = w.time
             w.step(dt)
@@ -209,8 +228,15 @@ class Episode:
         self.ticks = tick
         self.final_status = status
         report = self.report()
+        if self.on_report is not None:  # the report is out before the recording is closed, and never waits on it
+            self.on_report(report)
         if self.recorder is not None:
-            self.recorder.close(report)
+            try:
+                self.recorder.close(report)
+            except OSError as e:
+                report["recording_error"] = f"{self.opts.rrd}: {e.strerror or e}"
+                if self.on_report is not None:
+                    self.on_report(report)
         return report
 
     def _coordinate(self, coordinator: Coordinator, removed: int) -> None:
@@ -293,6 +319,17 @@ class Episode:
                 "tool_path_total_m": _r(self.path_total[n]),
             }
         removed = sum(1 for o in w.objects.values() if o.removed)
+        from .outcome import kept_events, object_reasons
+
+        end = getattr(self, "end", "tree")
+        held = {g.held: n for n, g in sv.grippers.items() if g.held is not None}
+        reasons = object_reasons(self.cell, self.pack, objects, removed={n: o.removed for n, o in w.objects.items()},
+                                 held=held, end=end, downed=self.downed)
+        for o in objects:
+            o["reason"] = reasons[o["name"]]
+            o["held_by"] = held.get(o["name"])
+        events, n_events = kept_events(sv.events)
+        status = self.final_status.value if hasattr(self.final_status, "value") else str(self.final_status)
         return {
             "tree": str(self.tree_file.name),
             "cell": self.cell.name,
@@ -301,7 +338,13 @@ class Episode:
             "seed": self.opts.seed,
             "perception": self.cell.perception,
             "velocity_scaling": self.services.motion.opts.velocity_scaling,
-            "status": self.final_status.value if hasattr(self.final_status, "value") else str(self.final_status),
+            "acceleration_scaling": self.services.motion.opts.acceleration_scaling,
+            "status": "INTERRUPTED" if end == "interrupted" else status,
+            "tree_status": status,
+            "end": end,
+            "time_limit_s": self.opts.time_limit_s,
+            "time_limit_reached": end == "time limit",
+            "complete": all(o["in_correct_bin"] for o in objects) and not self.monitor.collisions,
             "stall": self.stall,
             "yields": [(_r(t), text) for t, text in sv.coordinator.history],
             "robots": robots,
@@ -321,7 +364,8 @@ class Episode:
             "tracks": {s.value: sum(1 for t in sv.model.tracks.values() if t.state == s) for s in TrackState},
             "planning": sv.motion.stats.summary(),
             "wall_time_s": _r(self.wall_time_s, 2),
-            "events": [(_r(t), lvl, txt) for t, lvl, txt in sv.events[:200]],
+            "events": [(_r(t), lvl, txt) for t, lvl, txt in events],
+            "events_total": n_events,  # "events" is the last EVENTS_KEPT of them when there were more
         }
 
     def close(self) -> None:

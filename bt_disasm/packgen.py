@@ -327,22 +327,28 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
+    """The validator's checks (:mod:`bt_disasm.validation`) in every shipped cell, then the arms' home clearance."""
     from rich.console import Console
 
-    from .config import ConfigError, load_pack
+    from .validation import InputError, check_together, load_pack_checked
 
     err = Console(stderr=True)
     try:
-        pack = load_pack(args.pack)
-    except (ConfigError, FileNotFoundError, ValueError) as e:
-        err.print(str(e), style="red", markup=False)
+        pack = load_pack_checked(args.pack)
+    except InputError as e:
+        for d in e.errors:
+            err.print(str(d), markup=False, highlight=False)
         return 2
-    problems = check_pack(pack, shipped_cells())
+    cells = shipped_cells()
+    errors = [d for cell in cells for d in check_together(cell, pack)]
+    for d in errors:
+        err.print(str(d), markup=False, highlight=False)
+    problems = [] if errors else _home_clearance(pack, cells)
     for p in problems:
-        err.print(f"{pack.path}: {p}", markup=False)
-    if not problems:
+        err.print(f"{pack.path}: {p}", markup=False, highlight=False)
+    if not errors and not problems:
         print(f"{pack.path}: fits every shipped cell ({len(pack.objects)} objects)")
-    return 1 if problems else 0
+    return 1 if errors or problems else 0
 
 
 def register(sub) -> None:
@@ -352,6 +358,9 @@ def register(sub) -> None:
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--out", default=None, help="pack file to write (default: standard output)")
     g.set_defaults(func=_generate)
-    c = psub.add_parser("check", help="check a pack against every shipped cell (overlaps, reach, bins, covers/holds)")
+    c = psub.add_parser("check", help="check a pack against every shipped cell (overlaps, reach, bins, covers/holds)",
+                        description="The validator's checks (docs/validation.md) in every shipped cell, and the arms "
+                                    "at home clear of the tray. Exit 2: the pack file has errors; 1: it does not fit "
+                                    "a shipped cell; 0: it fits them all.")
     c.add_argument("pack", help="pack file, shipped name or generated:SEED")
     c.set_defaults(func=_check)

@@ -25,7 +25,7 @@ def object_table(report: dict) -> Table:
     order = {n: i for i, n in enumerate(report["removal_order"])}
     rows = sorted(report["objects"], key=lambda o: order.get(o["name"], 10**6))
     for i, o in enumerate(rows, 1):
-        ok = "✓" if o["in_correct_bin"] else "✗"
+        ok = _mark(o)
         t.add_row(
             str(i),
             o["name"],
@@ -33,7 +33,7 @@ def object_table(report: dict) -> Table:
             f"{o['t_start']:.2f}" if o["t_start"] is not None else "-",
             f"{o['removal_time_s']:.2f}" if o["removal_time_s"] is not None else "-",
             f"{o['path_length_m'] * 100:.1f}" if o["path_length_m"] is not None else "-",
-            f"{o['bin'] or '-'} {ok}",
+            f"{o['bin'] or '-'} {ok}" if o.get("reason") is None or o["bin"] else ok,
         )
     for name, r in report["robots"].items():
         t.add_row("", f"Total {name}", name, "", f"{r['removal_time_s']:.2f}", f"{r['path_length_m'] * 100:.1f}", f"{r['objects']} objects", style="bold")
@@ -48,7 +48,8 @@ def summary_table(report: dict) -> Table:
     paper = PAPER.get(report["planner"], {})
     names = list(report["robots"])
     t.add_row("objects removed / in the right bin", f"{report['removed']}/{report['total']} · {report['in_correct_bin']}", "24/24")
-    t.add_row("makespan (s)", f"{report['makespan_s']:.2f}", f"{paper.get('makespan_s', float('nan')):.2f}" if paper else "-")
+    makespan = f"{report['makespan_s']:.2f}" if report.get("complete", True) else f"- (unfinished; last drop {report['makespan_s']:.2f})"
+    t.add_row("makespan (s)", makespan, f"{paper.get('makespan_s', float('nan')):.2f}" if paper else "-")
     if len(names) >= 2 and paper:
         for k, n in enumerate(names[:2]):
             key = "path_r1_cm" if k == 0 else "path_r2_cm"
@@ -62,10 +63,25 @@ def summary_table(report: dict) -> Table:
     return t
 
 
+def _mark(o: dict) -> str:
+    """✓ in its right bin; otherwise ✗ and why (wrong bin, held by a robot, time limit, ...)."""
+    reason = o.get("reason")
+    if reason is None and o["in_correct_bin"]:
+        return "✓"
+    if reason == "held" and o.get("held_by"):
+        return f"✗ held by {o['held_by']}"
+    return f"✗ {reason}" if reason else "✗"
+
+
 def print_report(report: dict, console: Console | None = None) -> None:
     console = console or Console()
     console.print(object_table(report))
     console.print(summary_table(report))
+    from .outcome import end_message
+
+    ending = end_message(report)
+    if ending:
+        console.print(ending, style="red", markup=False)
     if report.get("stall"):
         console.print(f"STALL at t={report['stall']['t']:.1f} s: {report['stall']['message']}", style="red", markup=False)
     yields = [text for _, text in report.get("yields", []) if " yields to " in text]

@@ -54,9 +54,12 @@ def _registry(args: argparse.Namespace) -> dict[str, Any]:
 
 def _robots(args: argparse.Namespace) -> list[str]:
     from bt_disasm.config import ConfigError, load_cell
+    from bt_disasm.validation import InputError
 
     try:
         return [r.name for r in load_cell(args.cell).robots]
+    except InputError:
+        raise  # printed as FILE:LINE:COL diagnostics by _guarded
     except (ConfigError, FileNotFoundError, OSError) as e:
         raise CommandError(f"--cell {args.cell}: {e}") from e
 
@@ -102,11 +105,13 @@ def _guarded(func: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Na
     """Turn every failure into a message and exit status 2: users of these commands never see tracebacks."""
 
     def run(args: argparse.Namespace) -> int:
+        from bt_disasm.validation import InputError
+
         from .diagnostics import TreeFileError
 
         try:
             return func(args)
-        except TreeFileError as e:
+        except (TreeFileError, InputError) as e:
             _print_errors(e.errors)
         except CommandError as e:
             print(f"error: {e}", file=sys.stderr)
@@ -141,9 +146,28 @@ def _emit(data: str | bytes, output: str | None) -> None:
 
 # -- validate ------------------------------------------------------------------------------------------
 def _validate(args: argparse.Namespace) -> int:
+    from bt_disasm.validation import InputError, cell_robot_names, load_cell_checked, load_inputs
+
     from .diagnostics import TreeFileError
 
-    registry, robots, overrides = _registry(args), _robots(args), _overrides(args)
+    registry, overrides = _registry(args), _overrides(args)
+    # the cell (and the pack, and the two together): every problem, before the trees
+    if args.pack is not None:
+        cell, pack, errors = load_inputs(args.cell, args.pack)
+    else:
+        pack, errors = None, []
+        try:
+            cell = load_cell_checked(args.cell)
+        except InputError as e:
+            cell, errors = None, e.errors
+    _print_errors(errors)
+    if cell is not None and not errors and not args.quiet:
+        fits = f", fits pack {pack.name} ({len(pack.objects)} objects)" if pack is not None else ""
+        print(f"{cell.path}: ok ({len(cell.robots)} robots, {len(cell.bins)} bins{fits})")
+    if pack is not None and not errors and not args.quiet:
+        print(f"{pack.path}: ok ({len(pack.objects)} objects)")
+    # a cell with errors still names its robots, so that the trees are checked too
+    robots = [r.name for r in cell.robots] if cell is not None else cell_robot_names(args.cell)
     failed = 0
     for given in args.files:
         path = _tree_path(given)
@@ -158,7 +182,7 @@ def _validate(args: argparse.Namespace) -> int:
             print(f"{path}: ok (tree '{doc.main_tree_id}', {count} nodes, robots: {', '.join(robots)})")
     if failed and len(args.files) > 1:
         print(f"{failed} of {len(args.files)} files have errors", file=sys.stderr)
-    return EXIT_ERROR if failed else EXIT_OK
+    return EXIT_ERROR if failed or errors else EXIT_OK
 
 
 # -- show ----------------------------------------------------------------------------------------------
@@ -213,11 +237,14 @@ def _nodes(args: argparse.Namespace) -> int:
 
 def register(sub: Any) -> None:
     """Add ``validate``, ``show`` and ``nodes`` to the ``bt-disasm`` sub-command parser."""
-    p = sub.add_parser("validate", help="check tree files without running them (exit 2 on errors)",
-                       description="Parse, check and build each tree file (no simulation). Errors are printed as "
-                                   "FILE:LINE:COL: error: message (hint: ...); exit status 2 if any file has one.")
-    p.add_argument("files", nargs="+", metavar="FILE", help="tree files (.yaml, .yml, .xml) or shipped tree names")
+    p = sub.add_parser("validate", help="check a cell, a pack and tree files without running them (exit 2 on errors)",
+                       description="Check the cell (--cell), the pack (--pack) and how they fit together, then parse, "
+                                   "check and build each tree file against the cell's robots (no simulation). Errors "
+                                   "are printed as FILE:LINE:COL: error: message (hint: ...); exit status 2 if any "
+                                   "file has one. docs/validation.md lists the checks.")
+    p.add_argument("files", nargs="*", metavar="TREE", help="tree files (.yaml, .yml, .xml) or shipped tree names")
     _add_tree_options(p)
+    p.add_argument("--pack", default=None, help="pack file, shipped name or generated:SEED to check with the cell")
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing for valid files")
     p.set_defaults(func=_guarded(_validate))
 

@@ -175,12 +175,24 @@ def enum_choices(annotation: type[enum.Enum]) -> list[str]:
             for m in annotation]
 
 
+class Choices(tuple):
+    """The literal values a ``str`` port accepts (a node class's ``PORT_CHOICES[port]``)."""
+
+
+def port_type(cls: Any, port: str) -> Any:
+    """The type a port's literal is checked against: its choices where the class names them, else its data type."""
+    choices = getattr(cls, "PORT_CHOICES", {}).get(port)
+    return Choices(choices) if choices else cls.input_ports()[port].data_type
+
+
 def port_literal_problem(value: str, data_type: Any) -> str:
     """Why *value* cannot be a constant for an input port of *data_type* (``""`` if it can).
 
     Stricter than :func:`literal_problem`: ``PortsMixin.setup_ports`` refuses what it cannot convert
     (``object`` and other unconvertible types included) instead of passing the string on.
     """
+    if isinstance(data_type, Choices):
+        return "" if value in data_type else f"'{value}' is not one of: {', '.join(data_type)}"
     if data_type is str:
         return ""
     if _converts(value, data_type):

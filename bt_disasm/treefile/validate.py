@@ -29,6 +29,7 @@ from .nodes import (
     known_tags,
     literal_problem,
     port_literal_problem,
+    port_type,
     takes_python_object,
 )
 
@@ -90,6 +91,8 @@ class _Validator:
         acyclic = self.check_subtree_recursion()
         if acyclic:
             self.check_parameter_values()
+            self.check_overrides_used()
+        self.check_robot_names()
         if main_ok and acyclic:
             self.check_unique_names(self.trees[self.doc.main_tree_id or ""])
         return sorted_diagnostics(self.errors)
@@ -118,7 +121,7 @@ class _Validator:
                 elif spec.has_ports and spec.cls is not None:
                     inputs = spec.cls.input_ports()  # type: ignore[attr-defined]
                     if attr in inputs:
-                        uses.append((f"input port '{attr}' of '{elem.tag}'", inputs[attr].data_type, True, loc))
+                        uses.append((f"input port '{attr}' of '{elem.tag}'", port_type(spec.cls, attr), True, loc))
                 elif spec.kind is NodeKind.DECORATOR and spec.cls is not None:
                     param = constructor_params(spec.cls).get(attr)
                     if param is not None and not takes_python_object(param.annotation):
@@ -158,6 +161,43 @@ class _Validator:
                         continue
                     self._check_parameter_value(target, attr, value, self.doc.location(elem, attr),
                                                 f"value '{value}' passed to port '{attr}' of tree '{target}'")
+
+    def check_overrides_used(self) -> None:
+        """A ``--set Tree.port`` whose default no SubTree of that tree uses would silently do nothing."""
+        main = self.doc.main_tree_id
+        for (tree_id, port), override in self.doc.overrides.items():
+            if tree_id == main:
+                continue
+            calls = [e for bt in self.trees.values() for e in bt.iter()
+                     if classify(e.tag, self.registry).kind is NodeKind.SUBTREE and e.get("ID") == tree_id]
+            if calls and all(port in e.attrib for e in calls):
+                where = self.doc.location(calls[0], port)
+                value = calls[0].get(port, "")
+                key = is_key(value) if self.check_value(value, where) else None
+                hint = (f"set the main tree's parameter instead: --set {key.group(1)}=..." if key and main
+                        and key.group(1) in self.trees[main].attrib else f"change the value given at {where}")
+                self.error(self.doc.location(self.trees[tree_id], port),
+                           f"{override.spelling} has no effect: every SubTree of '{tree_id}' passes '{port}' "
+                           f"itself ('{value}' at {where})", hint)
+
+    def check_robot_names(self) -> None:
+        """A literal ``robot`` value must be one of the cell's robots (the run would fail at its first tick)."""
+        robots = self.doc.robots
+        if not robots:
+            return
+        for bt in self.trees.values():
+            for elem in bt.iter():
+                value = elem.get("robot")
+                if not value or self.doc.source.is_generated(elem, "robot"):
+                    continue
+                try:
+                    if is_key(value):
+                        continue
+                except ValueError:
+                    continue
+                if value not in robots:
+                    self.error(self.doc.location(elem, "robot"), f"robot '{value}' is not in the cell",
+                               did_you_mean(value, robots) or f"the cell's robots: {', '.join(robots)}")
 
     # -- document level --------------------------------------------------------------------------
     def check_main_tree(self) -> bool:
@@ -350,7 +390,7 @@ class _Validator:
             loc = self.doc.location(elem, attr)
             kind = self.check_value(value, loc)
             if attr in inputs:
-                problem = port_literal_problem(value, inputs[attr].data_type) if kind is False else ""
+                problem = port_literal_problem(value, port_type(cls, attr)) if kind is False else ""
                 if problem:
                     self.error(loc, f"input port '{attr}' of '{tag}': {problem}")
             elif attr in outputs:

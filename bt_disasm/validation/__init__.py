@@ -131,3 +131,15 @@ def _with_source(config, src: Source):
     import dataclasses
 
     return dataclasses.replace(config, source=src)
+
+
+def cell_robot_names(value: str | Path) -> list[str]:
+    """The robot names a cell file gives, read leniently (for checking trees against a cell that has errors)."""
+    try:
+        src = load_source(resolve_named(value, "cells"))
+    except FileNotFoundError:
+        return []
+    robots = src.data.get("robots") if isinstance(src.data, dict) else None
+    if not isinstance(robots, list):
+        return []
+    return [r["name"] for r in robots if isinstance(r, dict) and isinstance(r.get("name"), str)]

@@ -1,0 +1,67 @@
+"""The run's own settings (command-line options) checked before anything is built: ranges and output paths.
+
+Why here and not in argparse: ``RunOptions`` is also the API's input (bench, tests), and a value that argparse
+accepts as a float (0, nan, 2.0) was silently replaced or failed at the first tick; the output paths were only
+tried after the whole episode had run, which lost its report.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ..executor import RunOptions
+
+
+def _range(name: str, value: float | None, *, lo: float, hi: float | None = None, note: str = "") -> str | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        return f"{name} should be a finite number, got {value!r}{note}"
+    if value <= lo or (hi is not None and value > hi):
+        want = f"in ({lo:g}, {hi:g}]" if hi is not None else f"> {lo:g}"
+        return f"{name} should be {want}, got {value:g}{note}"
+    return None
+
+
+def option_problems(opts: RunOptions) -> list[str]:
+    """What is wrong with ``opts`` (empty when nothing): each a message naming the option."""
+    scaling = " (a fraction of the UR10's joint limits)"
+    out = [
+        _range("--velocity-scaling", opts.velocity_scaling, lo=0, hi=1, note=scaling),
+        _range("--acceleration-scaling", opts.acceleration_scaling, lo=0, hi=1, note=scaling),
+        _range("--time-limit", opts.time_limit_s, lo=0, note=" (sim seconds)"),
+        _range("--stall-after", opts.stall_s, lo=0, note=" (sim seconds)"),
+    ]
+    msgs = [m for m in out if m]
+    if opts.rrd is not None:
+        problem = output_problem(Path(opts.rrd), "--rrd")
+        if problem:
+            msgs.append(problem)
+    return msgs
+
+
+def output_problem(path: Path, option: str) -> str | None:
+    """Why ``path`` cannot be written (a folder, a parent that is a file, no permission), or None.
+
+    Creates nothing: the parent folders that are missing are checked for being creatable."""
+    if path.is_dir():
+        return f"{option} {path}: is a folder; name a file in it (e.g. {path / ('latest' + (path.suffix or '.out'))})"
+    if path.name in ("", ".", ".."):
+        return f"{option} {path}: name a file"
+    parent = path.parent if str(path.parent) else Path(".")
+    probe = parent
+    while not probe.exists():
+        if probe.parent == probe:
+            break
+        probe = probe.parent
+    if probe.exists() and not probe.is_dir():
+        return f"{option} {path}: {probe} is a file, not a folder"
+    if not os.access(probe, os.W_OK | os.X_OK):
+        return f"{option} {path}: the folder {probe} is not writable"
+    if path.exists() and not os.access(path, os.W_OK):
+        return f"{option} {path}: the file is not writable"
+    return None
