@@ -15,6 +15,7 @@ from pathlib import Path
 from .content import FileContent, TreeDef
 from .diagnostics import Diagnostic, Location, TreeFileError
 from .document import BTCPP_FORMAT, MAIN_TREE_ATTR, SourceMap, TreeDocument
+from .text import SourceDecodeError, read_text
 from .xml_reader import XmlReader
 from .yaml_reader import YamlReader
 
@@ -94,7 +95,9 @@ class _DocumentLoader:
         if suffix not in YAML_SUFFIXES + XML_SUFFIXES:
             return content.fail(where, f"'{path}' is not a tree file", "use a .yaml, .yml or .xml file")
         try:
-            text = Path(path).read_text(encoding="utf-8")
+            text = read_text(path)
+        except SourceDecodeError as e:
+            return content.fail(e.location, e.reason, "save the file as UTF-8 text")
         except (OSError, UnicodeDecodeError) as e:
             reason = e.strerror if isinstance(e, OSError) and e.strerror else str(e)
             return content.fail(where, f"cannot read '{path}': {reason}")

@@ -62,7 +62,7 @@ def load_cell_checked(value: str | Path) -> CellConfig:
     """The cell named by ``value`` (a path or a shipped name), or :class:`InputError` with every problem."""
     path = _resolve(value, "cells")
     src = load_source(path)
-    if not src.errors:
+    if not src.fatal:
         schema.check_cell(src)
     if src.errors:
         raise InputError(src.errors)
@@ -91,7 +91,7 @@ def pack_source(value: str | Path) -> tuple[Source, Path]:
 def load_pack_checked(value: str | Path) -> PackConfig:
     """The pack named by ``value`` (a path, a shipped name or ``generated:SEED``), or :class:`InputError`."""
     src, path = pack_source(value)
-    if not src.errors:
+    if not src.fatal:
         schema.check_pack(src)
     if src.errors:
         raise InputError(src.errors)

@@ -195,7 +195,8 @@ def placement_problems(pack: PackConfig) -> list[Problem]:
                                f"z = {bottom:.4f} m, the floor's top at {floor:.4f} m",
                                "xyz is the object's centre: z = floor + half its height stands it on the floor"))
             continue
-        if not inside(polys[o.name], hx + TOUCH_M, hy + TOUCH_M):
+        if o.object_class == "battery_top" and not inside(polys[o.name], hx + TOUCH_M, hy + TOUCH_M):  # (the
+            # others must be inside the walls: pack_problems)
             out.append(Problem("pack", where, f"{o.name} is not inside the tray's footprint",
                                f"the tray is {2 * hx:.3f} x {2 * hy:.3f} m about the pack origin"))
             continue

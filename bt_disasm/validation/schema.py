@@ -251,9 +251,10 @@ def _check_coordination(c: Checker, block: Any) -> None:
     for k, v in co.items():
         if k in CoordinationParams.names():
             ok &= c.number(("coordination", k), v, ge=0) is not None
+    known = {k: v for k, v in co.items() if k in CoordinationParams.names()}
     if ok:
         try:
-            CoordinationParams.from_mapping(co)
+            CoordinationParams.from_mapping(known)
         except (TypeError, ValueError) as e:
             name = str(e).split(" ", 1)[0].removeprefix("coordination.")
             c.error(("coordination", name) if name in co else ("coordination",), str(e))

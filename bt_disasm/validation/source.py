@@ -17,34 +17,10 @@ import yaml
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from ..treefile.diagnostics import Diagnostic, Location
+from ..treefile.text import SourceDecodeError, read_text
 from ..treefile.yaml_reader import _MarkedLoader
 
 Path_ = tuple  # a path into the data: ("robots", 0, "base_xyz")
-
-
-class SourceDecodeError(ValueError):
-    """A file is not UTF-8; ``location`` is the first bad byte."""
-
-    def __init__(self, location: Location, reason: str) -> None:
-        self.location, self.reason = location, reason
-        super().__init__(f"{location}: {reason}")
-
-
-def decode_utf8(data: bytes, name: str) -> str:
-    """The text of a file's bytes; raises :class:`SourceDecodeError` at the line and column of the first bad byte."""
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as e:
-        head = data[: e.start]
-        line = head.count(b"\n") + 1
-        col = len(head[head.rfind(b"\n") + 1 :].decode("utf-8", "replace")) + 1
-        reason = f"the file is not UTF-8 text: byte 0x{data[e.start]:02X} cannot be decoded ({e.reason})"
-        raise SourceDecodeError(Location(name, line, col), reason) from None
-
-
-def read_text(path: Path | str, name: str | None = None) -> str:
-    """A file's text as UTF-8; OSError and :class:`SourceDecodeError` for files that cannot be used."""
-    return decode_utf8(Path(path).read_bytes(), name or str(path))
 
 
 @dataclass
@@ -56,6 +32,7 @@ class Source:
     values: dict[Path_, Location] = field(default_factory=dict)
     keys: dict[Path_, Location] = field(default_factory=dict)
     errors: list[Diagnostic] = field(default_factory=list)
+    fatal: bool = False  # unreadable, not UTF-8 or not YAML: there is no data to check further
 
     def at(self, path: Path_, key: bool = False) -> Location:
         """Where ``path`` was written (its key when ``key``), else the nearest enclosing entry, else line 1."""
@@ -83,6 +60,7 @@ def parse_yaml(text: str, name: str) -> Source:
         col = e.position - (text.rfind("\n", 0, e.position) + 1) + 1
         src.errors.append(Diagnostic(name, line, col, f"character U+{e.character:04X} is not allowed in YAML",
                                      "remove control characters from the file"))
+        src.fatal = True
         return src
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
@@ -91,9 +69,11 @@ def parse_yaml(text: str, name: str) -> Source:
             what += f" ({e.context})"
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
         src.errors.append(Diagnostic(name, line, col, f"YAML syntax error: {what}"))
+        src.fatal = True
         return src
     except yaml.YAMLError as e:
         src.errors.append(Diagnostic(name, 1, 1, f"YAML error: {e}"))
+        src.fatal = True
         return src
     if top is not None:
         src.data = _Builder(src, loader).build(top, ())
@@ -108,12 +88,14 @@ def load_source(path: Path | str, name: str | None = None) -> Source:
     except SourceDecodeError as e:
         src = Source(name)
         src.errors.append(Diagnostic.at(e.location, e.reason, "save the file as UTF-8 text"))
+        src.fatal = True
         return src
     except OSError as e:
         src = Source(name)
         reason = e.strerror or str(e)
         hint = "name a file, not a folder" if Path(path).is_dir() else ""
         src.errors.append(Diagnostic(name, 1, 1, f"cannot read the file: {reason}", hint))
+        src.fatal = True
         return src
     return parse_yaml(text, name)
 

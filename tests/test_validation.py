@@ -1,0 +1,135 @@
+"""Cell and pack files checked like tree files: the corpus of broken files in tests/data/bad_cells and bad_packs,
+each error at its line with its message, all of a file's errors at once; and the shipped and generated files
+passing the same checks."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from bt_disasm.config import load_cell
+from bt_disasm.validation import InputError, check_together, load_inputs, load_pack_checked
+from bt_disasm.validation.source import parse_yaml
+
+DATA = Path(__file__).parent / "data"
+BAD_CELLS = sorted((DATA / "bad_cells").glob("*.yaml"))
+BAD_PACKS = sorted((DATA / "bad_packs").glob("*.yaml"))
+EXPECT = re.compile(rb"^\s*# expect: (.*)$")
+
+
+def expectations(path: Path) -> list[tuple[int, str]]:
+    """(line, text) for each `# expect: TEXT` comment: the error is on the next line that is no such comment."""
+    lines = path.read_bytes().split(b"\n")
+    out, pending = [], []
+    for i, line in enumerate(lines, 1):
+        m = EXPECT.match(line)
+        if m:
+            pending.append(m.group(1).decode().strip())
+        elif pending:
+            out += [(i, text) for text in pending]
+            pending = []
+    assert not pending, f"{path}: an # expect: comment at the end of the file"
+    return out
+
+
+def check_corpus_file(path: Path, errors) -> None:
+    want = expectations(path)
+    assert want, f"{path} expects nothing"
+    got = [(d.line, str(d)) for d in errors if Path(d.file).resolve() == path.resolve()]
+    others = [str(d) for d in errors if Path(d.file).resolve() != path.resolve()]
+    assert not others, others
+    for line, text in want:
+        assert any(gl == line and text in g for gl, g in got), f"{path.name}:{line}: no error with {text!r}; got {got}"
+    assert len(got) == len(want), f"{path.name}: {len(got)} errors for {len(want)} expected: {got}"
+    for _, text in got:
+        assert re.match(rf"^{re.escape(str(path))}:\d+:\d+: error: ", text), text
+
+
+@pytest.mark.parametrize("path", BAD_CELLS, ids=lambda p: p.stem)
+def test_every_broken_cell_is_refused_at_its_lines(path):
+    _, _, errors = load_inputs(path, "nissan_env200")
+    check_corpus_file(path, errors)
+
+
+@pytest.mark.parametrize("path", BAD_PACKS, ids=lambda p: p.stem)
+def test_every_broken_pack_is_refused_at_its_lines(path):
+    _, _, errors = load_inputs("ur10_x2", path)
+    check_corpus_file(path, errors)
+
+
+def test_the_corpus_covers_the_issue_cases():
+    assert len(BAD_CELLS) >= 10 and len(BAD_PACKS) >= 10
+    texts = " ".join(t for p in BAD_CELLS + BAD_PACKS for _, t in expectations(p))
+    for needle in ("did you mean", "duplicate key", "got a boolean", "should be > 0", "finite", "not UTF-8",
+                   "overlap", "reaches", "floats", "below the tray floor", "cycle", "no robot has a bin", "not one of"):
+        assert needle in texts, needle
+
+
+def test_a_tree_naming_a_robot_the_cell_lacks_is_refused(tmp_path):
+    tree = tmp_path / "t.yaml"
+    tree.write_text("trees:\n  Main:\n    Sequence:\n      children:\n        - Perceive: {robot: ur10_3}\n")
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", "--cell", "ur10_x2", "--pack", "nissan_env200", str(tree)],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert f"{tree}:5:22: error: robot 'ur10_3' is not in the cell" in done.stderr
+
+
+def test_validate_prints_everything_at_once_fast_and_without_a_traceback():
+    cell, pack = DATA / "bad_cells" / "ranges.yaml", DATA / "bad_packs" / "sizes_and_positions.yaml"
+    t0 = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", "--cell", str(cell), "--pack", str(pack), "disassembly"],
+                          capture_output=True, text=True, timeout=120)
+    elapsed = time.perf_counter() - t0
+    assert done.returncode == 2
+    assert "Traceback" not in done.stderr + done.stdout
+    lines = [x for x in done.stderr.splitlines() if ": error: " in x]
+    assert len(lines) == len(expectations(cell)) + len(expectations(pack))
+    assert "disassembly.yaml: ok" in done.stdout  # the tree is checked against the robots the cell names
+    assert elapsed < 15  # a few seconds at most, most of it Python's start on a loaded machine
+
+
+def test_a_duplicate_key_in_a_tree_file_is_an_error(tmp_path):
+    tree = tmp_path / "t.yaml"
+    tree.write_text("trees:\n  Main:\n    WaitSim: {seconds: 1, seconds: 2}\n")
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", str(tree)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and f"{tree}:3:27: error: duplicate key 'seconds'" in done.stderr
+    assert done.stderr.count(": error: ") == 1
+
+
+def test_a_tree_file_that_is_not_utf8_is_named_at_the_bad_byte(tmp_path):
+    tree = tmp_path / "t.yaml"
+    tree.write_bytes(b"trees:\n  Main:\n    WaitSim: {seconds: 1}  # \xff\n")
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", str(tree)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and f"{tree}:3:30: error: the file is not UTF-8 text: byte 0xFF" in done.stderr
+
+
+@pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"])
+def test_shipped_cells_and_packs_pass(cell):
+    c = load_cell(cell)
+    for pack in ("nissan_env200", str(DATA / "wide_tray_deadlock.yaml")):
+        assert check_together(c, load_pack_checked(pack)) == []
+
+
+def test_generated_packs_pass_the_validator_in_every_shipped_cell():
+    cells = [load_cell(c) for c in ("ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4")]
+    for seed in range(100, 150):
+        pack = load_pack_checked(f"generated:{seed}")
+        for c in cells:
+            assert check_together(c, pack) == [], (seed, c.name)
+
+
+def test_errors_in_a_generated_pack_point_at_the_generated_text():
+    src = parse_yaml("a: 1\na: 2\n", "generated:7")
+    assert [str(d) for d in src.errors] == ["generated:7:2:1: error: duplicate key 'a' (hint: first given at line 1)"]
+
+
+def test_input_error_is_a_config_error_with_every_diagnostic():
+    with pytest.raises(InputError) as e:
+        load_cell(DATA / "bad_cells" / "ranges.yaml")
+    assert len(e.value.errors) == len(expectations(DATA / "bad_cells" / "ranges.yaml"))
+    assert str(e.value).count(": error: ") == len(e.value.errors)
