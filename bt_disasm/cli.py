@@ -58,7 +58,7 @@ def _run(args: argparse.Namespace) -> int:
 
     problem = output_problem(Path(args.report), "--report")
     if problem:
-        err.print(f"error: {problem}", style="red", markup=False)
+        err.print(f"error: {problem}", style="red", markup=False, highlight=False, soft_wrap=True)
         return 2
     opts = RunOptions(
         overrides=overrides,
@@ -77,6 +77,13 @@ def _run(args: argparse.Namespace) -> int:
         rrd=None if args.no_rrd else Path(args.rrd),
         gui=args.gui,
     )
+    from .validation.options import option_problems
+
+    problems = option_problems(opts)  # before anything is built or written
+    if problems:
+        for m in problems:
+            err.print(f"error: {m}", style="red", markup=False, highlight=False, soft_wrap=True)
+        return 2
     try:
         if opts.planner is not None:
             from .planning.ompl_planner import available_planners

@@ -38,18 +38,18 @@ def option_problems(opts: RunOptions) -> list[str]:
     ]
     msgs = [m for m in out if m]
     if opts.rrd is not None:
-        problem = output_problem(Path(opts.rrd), "--rrd")
+        problem = output_problem(Path(opts.rrd), "--rrd", ".rrd")
         if problem:
             msgs.append(problem)
     return msgs
 
 
-def output_problem(path: Path, option: str) -> str | None:
+def output_problem(path: Path, option: str, suffix: str = ".json") -> str | None:
     """Why ``path`` cannot be written (a folder, a parent that is a file, no permission), or None.
 
     Creates nothing: the parent folders that are missing are checked for being creatable."""
     if path.is_dir():
-        return f"{option} {path}: is a folder; name a file in it (e.g. {path / ('latest' + (path.suffix or '.out'))})"
+        return f"{option} {path}: is a folder; name a file in it (e.g. {path / ('latest' + suffix)})"
     if path.name in ("", ".", ".."):
         return f"{option} {path}: name a file"
     parent = path.parent if str(path.parent) else Path(".")
