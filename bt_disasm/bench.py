@@ -218,7 +218,8 @@ def _cmd(args) -> int:
         packs = parse_pack_list(args.packs) if args.packs else [DEFAULT_PACK]
         speeds = [float(s) for s in (args.speeds or ("1.0" if args.packs else "1.0,0.1")).split(",")]
     except ValueError as e:
-        err.print(f"error: {e}", style="red", markup=False)
+        e = ValueError(f"--speeds {args.speeds}: every speed is a number in (0, 1]") if "float" in str(e) else e
+        err.print(f"error: {e}", style="red", markup=False, soft_wrap=True)
         return 2
     n_seeds = args.seeds if args.seeds is not None else (1 if args.packs else 3)
     if n_seeds < 1 or args.jobs < 1 or any(not 0 < s <= 1 for s in speeds):
@@ -228,8 +229,18 @@ def _cmd(args) -> int:
     t0 = time.perf_counter()
     configs = CONFIGS
     if args.robots:
+        counts = {c.cell[-1] for c in CONFIGS}
+        wrong = [x for x in args.robots.split(",") if x.strip() not in counts]
+        if wrong:
+            err.print(f"error: --robots {args.robots}: robot counts are {', '.join(sorted(counts))}", style="red", markup=False)
+            return 2
         keep = {int(x) for x in args.robots.split(",")}
         configs = tuple(c for c in CONFIGS if c.tree == "paper_alternating" or int(c.cell[-1]) in keep)
+    problems = _check_inputs(args, packs, configs)  # before hours of episodes, not after
+    if problems:
+        for m in problems:
+            err.print(m, style="red", markup=False, highlight=False, soft_wrap=True)
+        return 2
     results = run_bench(seeds, speeds, args.jobs, args.planner, configs, perception=args.perception, packs=packs)
     summary = summarize(results)
     pk = f"{len(packs)} packs ({packs[0]} .. {packs[-1]})" if len(packs) > 1 else packs[0]
@@ -245,6 +256,32 @@ def _cmd(args) -> int:
     plot(summary, out.with_suffix(".png"))
     console.print(f"{len(results)} episodes in {time.perf_counter() - t0:.0f} s; wrote {out} and {out.with_suffix('.png')}")
     return 0
+
+
+def _check_inputs(args, packs: list[str], configs) -> list[str]:
+    """Every pack in every cell the bench will use, the planner and the output path: all problems at once."""
+    from .validation import InputError, check_together, load_cell_checked, load_pack_checked
+    from .validation.options import output_problem
+
+    out: list[str] = []
+    problem = output_problem(Path(args.out), "--out")
+    if problem:
+        out.append(f"error: {problem}")
+    if args.planner is not None:
+        from .planning.ompl_planner import available_planners
+
+        if args.planner not in available_planners():
+            out.append(f"error: --planner {args.planner}: unknown (available: {', '.join(available_planners())})")
+    cells = [load_cell_checked(c) for c in sorted({c.cell for c in configs})]
+    for name in packs:
+        try:
+            pack = load_pack_checked(name)
+        except InputError as e:
+            out += [str(d) for d in e.errors]
+            continue
+        for cell in cells:
+            out += [str(d) for d in check_together(cell, pack)]
+    return out
 
 
 def register(sub) -> None:

@@ -143,7 +143,7 @@ def _run(args: argparse.Namespace) -> int:
                     server.close()
                 episode.close()
     except (TreeFileError, ConfigError, FileNotFoundError, PluginError, Groot2Error) as e:
-        err.print(str(e), style="red", markup=False, highlight=False)
+        err.print(str(e), style="red", markup=False, highlight=False, soft_wrap=True)  # one line per error
         return 2
     if not args.quiet:
         print_report(report, console)

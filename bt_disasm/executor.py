@@ -77,7 +77,9 @@ class Episode:
             raise ConfigError("\n".join(f"error: {m}" for m in problems))
         cell, pack, errors = load_inputs(opts.cell, opts.pack)  # every file problem at once, before any world
         if errors:
-            raise InputError(errors)
+            from .validation import tree_errors
+
+            raise InputError(errors + tree_errors(opts, cell))
         self.cell: CellConfig = cell  # type: ignore[assignment]
         self.pack: PackConfig = pack  # type: ignore[assignment]
         self.tree_file = resolve_named(opts.tree, "trees")

@@ -143,3 +143,21 @@ def cell_robot_names(value: str | Path) -> list[str]:
     if not isinstance(robots, list):
         return []
     return [r["name"] for r in robots if isinstance(r, dict) and isinstance(r.get("name"), str)]
+
+
+def tree_errors(opts, cell: CellConfig | None) -> list[Diagnostic]:
+    """The tree file's problems for a run (``RunOptions``) whose cell or pack has errors, so that one run
+    reports every file's at once; the robots are the cell's, read leniently if the cell itself is wrong."""
+    from ..treefile import TreeFileError, load_tree
+    from ..treefile.plugins import PluginError, extended_registry
+
+    robots = [r.name for r in cell.robots] if cell is not None else cell_robot_names(opts.cell)
+    try:
+        path = resolve_named(opts.tree, "trees")
+        load_tree(path, robots, extended_registry(plugins=opts.plugins), overrides=opts.overrides,
+                  search_paths=opts.include_paths)
+    except TreeFileError as e:
+        return list(e.errors)
+    except (FileNotFoundError, PluginError):
+        return []  # reported on their own once the files are right
+    return []
