@@ -151,6 +151,14 @@ def _validate(args: argparse.Namespace) -> int:
     from .diagnostics import TreeFileError
 
     registry, overrides = _registry(args), _overrides(args)
+    from bt_disasm.resources import resolve_named
+
+    for option, value, kind in (("--cell", args.cell, "cells"), ("--pack", args.pack, "packs")):
+        if value is not None and not value.startswith("generated:"):
+            try:
+                resolve_named(value, kind)
+            except FileNotFoundError as e:
+                raise CommandError(f"{option} {value}: {e}") from e
     # the cell (and the pack, and the two together): every problem, before the trees
     if args.pack is not None:
         cell, pack, errors = load_inputs(args.cell, args.pack)
@@ -161,7 +169,7 @@ def _validate(args: argparse.Namespace) -> int:
         except InputError as e:
             cell, errors = None, e.errors
     _print_errors(errors)
-    if cell is not None and not errors and not args.quiet:
+    if cell is not None and not errors and not args.quiet and (pack is not None or not args.files):
         fits = f", fits pack {pack.name} ({len(pack.objects)} objects)" if pack is not None else ""
         print(f"{cell.path}: ok ({len(cell.robots)} robots, {len(cell.bins)} bins{fits})")
     if pack is not None and not errors and not args.quiet:
