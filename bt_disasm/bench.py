@@ -213,7 +213,7 @@ def _cmd(args) -> int:
     from .packgen import parse_pack_list
 
     console = Console(width=160)
-    err = Console(stderr=True)
+    err = Console(stderr=True, emoji=False)
     try:
         packs = parse_pack_list(args.packs) if args.packs else [DEFAULT_PACK]
         speeds = [float(s) for s in (args.speeds or ("1.0" if args.packs else "1.0,0.1")).split(",")]

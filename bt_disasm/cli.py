@@ -40,7 +40,7 @@ def _run(args: argparse.Namespace) -> int:
     from .treefile.plugins import PluginError
 
     console = Console(stderr=False, width=None if sys.stdout.isatty() else 120)
-    err = Console(stderr=True)
+    err = Console(stderr=True, emoji=False)
     try:
         overrides = parse_assignments(args.set or [])
     except ValueError as e:
@@ -53,6 +53,9 @@ def _run(args: argparse.Namespace) -> int:
         pacer = RealtimePacer(args.realtime) if args.realtime is not None else None
     except ValueError as e:
         err.print(f"error: {e}", style="red", markup=False)
+        return 2
+    if args.groot2 is not None and not 1 <= args.groot2 <= 65534:
+        err.print(f"error: --groot2 {args.groot2}: a port is 1-65534 (Groot2 also takes the next one)", style="red", markup=False)
         return 2
     from .validation.options import output_problem
 
@@ -137,6 +140,10 @@ def _run(args: argparse.Namespace) -> int:
             try:
                 with stop_on_signal(stop, lambda m: err.print(m, style="yellow", markup=False, highlight=False)):
                     report = episode.run()
+            except KeyboardInterrupt:  # a second Ctrl-C: abort at once
+                part = f"; the recording so far is {opts.rrd}.part (it opens in rerun)" if opts.rrd is not None else ""
+                err.print(f"aborted: no report{part}", style="red", markup=False, highlight=False, soft_wrap=True)
+                return 130
             finally:
                 if server is not None:
                     server.update()

@@ -69,9 +69,12 @@ def parse_generated(value: str) -> int:
     """``generated:S`` -> S."""
     tail = value.split(":", 1)[1]
     try:
-        return int(tail)
+        seed = int(tail)
     except ValueError:
         raise ValueError(f"'{value}': a generated pack is named generated:SEED with an integer SEED") from None
+    if seed < 0:
+        raise ValueError(f"'{value}': the SEED of generated:SEED is a whole number >= 0")
+    return seed
 
 
 def parse_pack_list(value: str) -> list[str]:
@@ -304,7 +307,7 @@ def pack_yaml(data: dict[str, Any]) -> str:
 def _generate(args: argparse.Namespace) -> int:
     from rich.console import Console
 
-    err = Console(stderr=True)
+    err = Console(stderr=True, emoji=False)
     try:
         data = generate_pack_data(args.seed)
     except PackGenerationError as e:
@@ -332,7 +335,7 @@ def _check(args: argparse.Namespace) -> int:
 
     from .validation import InputError, check_together, load_pack_checked
 
-    err = Console(stderr=True)
+    err = Console(stderr=True, emoji=False)
     try:
         pack = load_pack_checked(args.pack)
     except InputError as e:

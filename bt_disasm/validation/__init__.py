@@ -152,6 +152,8 @@ def tree_errors(opts, cell: CellConfig | None) -> list[Diagnostic]:
     from ..treefile.plugins import PluginError, extended_registry
 
     robots = [r.name for r in cell.robots] if cell is not None else cell_robot_names(opts.cell)
+    if not robots:
+        return []  # no cell to check it against: its errors would all be knock-on ones
     try:
         path = resolve_named(opts.tree, "trees")
         load_tree(path, robots, extended_registry(plugins=opts.plugins), overrides=opts.overrides,
