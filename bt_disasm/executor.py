@@ -82,6 +82,11 @@ class Episode:
             raise InputError(errors + tree_errors(opts, cell))
         self.cell: CellConfig = cell  # type: ignore[assignment]
         self.pack: PackConfig = pack  # type: ignore[assignment]
+        from .validation import tree_pack_errors
+
+        errors = tree_pack_errors(opts.tree, [r.name for r in cell.robots], pack, opts.include_paths)  # type: ignore[union-attr]
+        if errors:
+            raise InputError(errors)
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
             self.cell = dataclasses.replace(self.cell, perception=opts.perception)

@@ -133,3 +133,27 @@ def test_input_error_is_a_config_error_with_every_diagnostic():
         load_cell(DATA / "bad_cells" / "ranges.yaml")
     assert len(e.value.errors) == len(expectations(DATA / "bad_cells" / "ranges.yaml"))
     assert str(e.value).count(": error: ") == len(e.value.errors)
+
+
+def test_a_zone_the_tree_reserves_must_be_in_the_pack(capsys):
+    from bt_disasm.cli import main
+
+    code = main(["validate", "--pack", str(DATA / "wide_tray_deadlock.yaml"), "trees/paper_alternating.yaml"])
+    err = capsys.readouterr().err
+    assert code == 2 and "paper_alternating.yaml:13:39: error: zone 'pack' is not in pack wide_tray_deadlock" in err
+    assert err.count(": error: ") == 1  # once, though PerRobot makes one SubTree per robot
+    assert main(["validate", "--pack", "nissan_env200", "trees/paper_alternating.yaml"]) == 0
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--pack", "generated:abc"], "generated:abc:1:1: error: 'generated:abc': a generated pack is named generated:SEED"),
+    (["--pack", "generated:-5"], "the SEED of generated:SEED is a whole number >= 0"),
+    (["--cell", "no_such_cell"], "no cell file or shipped name 'no_such_cell'"),
+    (["--groot2", "99999"], "error: --groot2 99999: a port is 1-65534"),
+], ids=["generated-abc", "generated-neg", "no-cell", "groot2-port"])
+def test_run_refuses_unusable_names_before_the_run(argv, message, capsys):
+    from bt_disasm.cli import main
+
+    assert main(["run", "--perception", "oracle", "--no-rrd", "--quiet", *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err

@@ -179,6 +179,14 @@ def _validate(args: argparse.Namespace) -> int:
     failed = 0
     for given in args.files:
         path = _tree_path(given)
+        if pack is not None and cell is not None:
+            from bt_disasm.validation import tree_pack_errors
+
+            zone_errors = tree_pack_errors(path, robots, pack, args.include_paths)
+            if zone_errors:
+                _print_errors(zone_errors)
+                failed += 1
+                continue
         try:
             doc, root = _load(path, args, registry, robots, overrides)
         except TreeFileError as e:

@@ -163,3 +163,32 @@ def tree_errors(opts, cell: CellConfig | None) -> list[Diagnostic]:
     except (FileNotFoundError, PluginError):
         return []  # reported on their own once the files are right
     return []
+
+
+ZONE_ATTRIBUTE = "zones"  # ReserveZone's port (comma-separated zone names), and the tree parameter passing it down
+
+
+def tree_pack_errors(tree: str | Path, robots: list[str], pack: PackConfig, search_paths: Iterable[str] = ()) -> list[Diagnostic]:
+    """Zones a tree file names literally (``zones: pack``) that the pack does not define: ReserveZone would fail
+    on every tick and the run idle to its time limit."""
+    from ..treefile import TreeFileError, parse_tree_file
+
+    try:
+        doc = parse_tree_file(str(resolve_named(tree, "trees")), robots, tuple(search_paths))
+    except (TreeFileError, FileNotFoundError):
+        return []  # reported by the tree's own checks
+    known = [z.name for z in pack.zones]
+    out = []
+    for elem in doc.root.iter():
+        value = elem.get(ZONE_ATTRIBUTE)
+        if not value or "{" in value:
+            continue
+        for name in (z.strip() for z in value.split(",")):
+            if name and name not in known:
+                from ..treefile.diagnostics import did_you_mean
+
+                out.append(Diagnostic.at(doc.location(elem, ZONE_ATTRIBUTE),
+                                         f"zone '{name}' is not in pack {pack.name}",
+                                         did_you_mean(name, known) or (f"its zones: {', '.join(known)}" if known else
+                                         "the pack defines no zones (a `zones:` mapping in the pack file)")))
+    return sorted_diagnostics(out)  # PerRobot writes one SubTree per robot at the same place
