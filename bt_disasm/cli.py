@@ -153,12 +153,7 @@ def _run(args: argparse.Namespace) -> int:
         err.print(str(e), style="red", markup=False, highlight=False, soft_wrap=True)  # one line per error
         return 2
     if not args.quiet:
-        print_report(report, console)
-    else:
-        from .outcome import end_message
-
-        if end_message(report):
-            err.print(end_message(report), style="red", markup=False, highlight=False)
+        print_report(report, console)  # ends with how an unfinished run ended (the time limit, a stall, ...)
     if stats is not None:
         from .treefile.render import text_tree
 

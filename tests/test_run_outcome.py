@@ -69,10 +69,11 @@ def test_output_paths_are_checked_before_the_run(tmp_path, capsys):
 
 def test_the_report_says_how_a_run_ended_and_why_each_object_is_left(tmp_path, capsys):
     report = tmp_path / "r.json"
-    code = main(["run", *QUICK, "--no-rrd", "--report", str(report), "--time-limit", "6",
+    code = main(["run", "--perception", "oracle", "--no-rrd", "--report", str(report), "--time-limit", "6",
                  "--velocity-scaling", "0.5", "--acceleration-scaling", "0.3"])
     assert code == 1  # unfinished
-    assert "TIME LIMIT reached at t=6.0 s" in capsys.readouterr().err  # said on screen even with --quiet
+    out = capsys.readouterr().out
+    assert "TIME LIMIT reached at t=6.0 s" in out and "(unfinished; last drop" in out  # said on screen
     r = json.loads(report.read_text())
     assert r["velocity_scaling"] == 0.5 and r["acceleration_scaling"] == 0.3  # 0.3 recorded, nothing replaced
     assert r["end"] == "time limit" and r["time_limit_reached"] and r["complete"] is False
