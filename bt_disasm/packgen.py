@@ -226,39 +226,11 @@ def check_pack(pack, cells) -> list[str]:
     return problems
 
 
-HOME_CLEARANCE_M = 0.02
-_CELL_CLIENTS: dict[str, tuple[int, list[tuple[str, int]]]] = {}  # cell name -> (client, robot bodies)
-
-
 def _home_clearance(pack, cells) -> list[str]:
-    """Arms resting at home must clear the tray and the cover (the shoulder's side offset reaches 0.25 m from
-    the base, at tray height): checked on the arms' own collision shapes."""
-    import pybullet as p
+    """The arms resting at home clear of the tray and the cover, in every cell (the validator's check)."""
+    from .validation.geometry import home_clearance_problems
 
-    from .sim.world import Box, create_static_boxes, fixture_boxes, load_arm
-
-    out = []
-    for cell in cells:
-        if cell.name not in _CELL_CLIENTS:
-            c = p.connect(p.DIRECT)
-            bodies = []
-            for rb in cell.robots:
-                body, _ = load_arm(c, rb.base_xyz, rb.base_yaw)
-                for j, v in enumerate(rb.home_q):
-                    p.resetJointState(body, j, float(v), physicsClientId=c)
-                bodies.append((rb.name, body))
-            _CELL_CLIENTS[cell.name] = (c, bodies)
-        c, bodies = _CELL_CLIENTS[cell.name]
-        boxes = [b for b in fixture_boxes(cell, pack) if b.name.startswith("tray")]
-        for o in pack.objects:
-            if o.object_class == "battery_top" and o.shape == "box":
-                boxes.append(Box(o.name, pack.world_xyz(o), tuple(o.size), yaw=pack.world_yaw(o)))
-        tray = create_static_boxes(c, boxes)
-        for name, body in bodies:
-            if p.getClosestPoints(body, tray, HOME_CLEARANCE_M, physicsClientId=c):
-                out.append(f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover")
-        p.removeBody(tray, physicsClientId=c)
-    return out
+    return [p.message for cell in cells for p in home_clearance_problems(cell, pack)]
 
 
 def shipped_cells():
@@ -330,7 +302,7 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
-    """The validator's checks (:mod:`bt_disasm.validation`) in every shipped cell, then the arms' home clearance."""
+    """The validator's checks (:mod:`bt_disasm.validation`, the arms' home clearance included) in every shipped cell."""
     from rich.console import Console
 
     from .validation import InputError, check_together, load_pack_checked
@@ -340,18 +312,15 @@ def _check(args: argparse.Namespace) -> int:
         pack = load_pack_checked(args.pack)
     except InputError as e:
         for d in e.errors:
-            err.print(str(d), markup=False, highlight=False)
+            err.print(str(d), markup=False, highlight=False, soft_wrap=True)
         return 2
     cells = shipped_cells()
     errors = [d for cell in cells for d in check_together(cell, pack)]
     for d in errors:
-        err.print(str(d), markup=False, highlight=False)
-    problems = [] if errors else _home_clearance(pack, cells)
-    for p in problems:
-        err.print(f"{pack.path}: {p}", markup=False, highlight=False)
-    if not errors and not problems:
+        err.print(str(d), markup=False, highlight=False, soft_wrap=True)
+    if not errors:
         print(f"{pack.path}: fits every shipped cell ({len(pack.objects)} objects)")
-    return 1 if errors or problems else 0
+    return 1 if errors else 0
 
 
 def register(sub) -> None:

@@ -106,6 +106,8 @@ def load_pack_checked(value: str | Path) -> PackConfig:
 def check_together(cell: CellConfig, pack: PackConfig) -> list[Diagnostic]:
     """Problems of this pack in this cell (tray clear of bins and bases, reach, a bin for every class)."""
     problems = geometry.cell_pack_problems(cell, pack, cell.coordination.reach_fraction)
+    if not problems:  # the costlier check last (PyBullet, about 0.1 s the first time)
+        problems = geometry.home_clearance_problems(cell, pack)
     return _diagnostics(problems, {"cell": cell.source, "pack": pack.source},
                         {"cell": str(cell.path), "pack": str(pack.path)})
 

@@ -276,3 +276,40 @@ def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.8
 def _span(values: Iterable[float]) -> str:
     v = list(values)
     return f"{min(v):.2f} to {max(v):.2f}"
+
+
+HOME_CLEARANCE_M = 0.02
+_ARM_CLIENTS: dict[tuple, tuple[int, list[tuple[str, int]]]] = {}  # the cell's arms at home -> (client, bodies)
+
+
+def home_clearance_problems(cell: CellConfig, pack: PackConfig) -> list[Problem]:
+    """Arms resting at home must clear the tray and the cover (the shoulder's side offset reaches 0.25 m from the
+    base, at tray height): checked on the arms' own collision shapes, in a PyBullet client kept per arm layout."""
+    import pybullet as p
+
+    from ..sim.world import Box, create_static_boxes, fixture_boxes, load_arm
+
+    key = tuple((rb.name, rb.base_xyz, rb.base_yaw, rb.home_q) for rb in cell.robots)
+    if key not in _ARM_CLIENTS:
+        c = p.connect(p.DIRECT)
+        bodies = []
+        for rb in cell.robots:
+            body, _ = load_arm(c, rb.base_xyz, rb.base_yaw)
+            for j, v in enumerate(rb.home_q):
+                p.resetJointState(body, j, float(v), physicsClientId=c)
+            bodies.append((rb.name, body))
+        _ARM_CLIENTS[key] = (c, bodies)
+    c, bodies = _ARM_CLIENTS[key]
+    boxes = [b for b in fixture_boxes(cell, pack) if b.name.startswith("tray")]
+    for o in pack.objects:
+        if o.object_class == "battery_top" and o.shape == "box":
+            boxes.append(Box(o.name, pack.world_xyz(o), tuple(o.size), yaw=pack.world_yaw(o)))
+    tray = create_static_boxes(c, boxes)
+    out = []
+    for i, (name, body) in enumerate(bodies):
+        if p.getClosestPoints(body, tray, HOME_CLEARANCE_M, physicsClientId=c):
+            out.append(Problem("cell", ("robots", i, "home_q"),
+                               f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover",
+                               "turn its shoulder (home_q[0]) away from the pack, or move the base"))
+    p.removeBody(tray, physicsClientId=c)
+    return out
