@@ -60,6 +60,8 @@ def _run(args: argparse.Namespace) -> int:
     from .validation.options import output_problem
 
     problem = output_problem(Path(args.report), "--report")
+    if not problem and not args.no_rrd and Path(args.report).resolve() == Path(args.rrd).resolve():
+        problem = f"--report and --rrd both name {args.report}: one would overwrite the other"
     if problem:
         err.print(f"error: {problem}", style="red", markup=False, highlight=False, soft_wrap=True)
         return 2

@@ -54,6 +54,7 @@ def test_output_paths_are_checked_before_the_run(tmp_path, capsys):
         (["--no-rrd", "--report", str(folder)], f"--report {folder}: is a folder"),
         (["--no-rrd", "--report", str(afile / "r.json")], f"{afile} is a file, not a folder"),
         (["--rrd", str(afile / "x" / "r.rrd"), "--report", str(tmp_path / "r.json")], f"{afile} is a file, not a folder"),
+        (["--rrd", str(tmp_path / "r.json"), "--report", str(tmp_path / "r.json")], "one would overwrite the other"),
     ]
     if os.geteuid() != 0:  # root may write anywhere
         ro = tmp_path / "ro"
