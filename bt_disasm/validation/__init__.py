@@ -144,7 +144,11 @@ def cell_robot_names(value: str | Path) -> list[str]:
     robots = src.data.get("robots") if isinstance(src.data, dict) else None
     if not isinstance(robots, list):
         return []
-    return [r["name"] for r in robots if isinstance(r, dict) and isinstance(r.get("name"), str)]
+    from ..treefile.yaml_reader import check_robot_names
+
+    names = [r["name"] for r in robots if isinstance(r, dict) and isinstance(r.get("name"), str)]
+    # only usable, distinct names: the cell's own errors say what is wrong with the others
+    return [n for n in dict.fromkeys(names) if not check_robot_names([n])]
 
 
 def tree_errors(opts, cell: CellConfig | None) -> list[Diagnostic]:
