@@ -18,7 +18,7 @@ import numpy as np
 import py_trees
 
 from . import behaviours as _behaviours  # noqa: F401  (importing registers the node types)
-from .config import CellConfig, ConfigError, PackConfig
+from .config import CellConfig, PackConfig
 from .coordination import Coordinator
 from .monitor import SafetyMonitor
 from .perception.oracle import OraclePerception
@@ -69,24 +69,11 @@ class Episode:
         self.on_report: Callable[[dict], None] | None = None  # called with the report before the recording closes
         self.stop_reason: str | None = None  # set (e.g. by a signal handler) to end the run at the next tick
         self.downed: set[str] = set()  # robots out of the run (none yet: faults come later)
-        from .validation import InputError, load_inputs
-        from .validation.options import option_problems
+        from .validation import load_run_inputs
 
-        problems = option_problems(opts)
-        if problems:
-            raise ConfigError("\n".join(f"error: {m}" for m in problems))
-        cell, pack, errors = load_inputs(opts.cell, opts.pack)  # every file problem at once, before any world
-        if errors:
-            from .validation import tree_errors
-
-            raise InputError(errors + tree_errors(opts, cell))
-        self.cell: CellConfig = cell  # type: ignore[assignment]
-        self.pack: PackConfig = pack  # type: ignore[assignment]
-        from .validation import tree_pack_errors
-
-        errors = tree_pack_errors(opts.tree, [r.name for r in cell.robots], pack, opts.include_paths)  # type: ignore[union-attr]
-        if errors:
-            raise InputError(errors)
+        self.cell: CellConfig
+        self.pack: PackConfig
+        self.cell, self.pack = load_run_inputs(opts)  # options and files, every problem at once, before any world
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
             self.cell = dataclasses.replace(self.cell, perception=opts.perception)

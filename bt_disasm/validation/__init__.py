@@ -198,3 +198,21 @@ def tree_pack_errors(tree: str | Path, robots: list[str], pack: PackConfig, sear
                                          did_you_mean(name, known) or (f"its zones: {', '.join(known)}" if known else
                                          "the pack defines no zones (a `zones:` mapping in the pack file)")))
     return sorted_diagnostics(out)  # PerRobot writes one SubTree per robot at the same place
+
+
+def load_run_inputs(opts) -> tuple[CellConfig, PackConfig]:
+    """The cell and the pack of a run (``RunOptions``), after its options, its files and how they fit (the tree's
+    zones included) were checked; ConfigError (an InputError for the files) with every problem otherwise."""
+    from .options import option_problems
+
+    problems = option_problems(opts)
+    if problems:
+        raise ConfigError("\n".join(f"error: {m}" for m in problems))
+    cell, pack, errors = load_inputs(opts.cell, opts.pack)
+    if errors:
+        raise InputError(errors + tree_errors(opts, cell))
+    assert cell is not None and pack is not None
+    errors = tree_pack_errors(opts.tree, [r.name for r in cell.robots], pack, opts.include_paths)
+    if errors:
+        raise InputError(errors)
+    return cell, pack
