@@ -19,17 +19,18 @@ from typing import Any
 import numpy as np
 import yaml
 
+from .validation.geometry import inside as _inside  # the shapes are shared with the validator
+from .validation.geometry import overlap as _overlap
+from .validation.geometry import rect as _rect
+
 GENERATOR_VERSION = 2  # 2: the counts are drawn first and kept while the geometry is redrawn (see Structure)
 REACH_FRACTION = 0.85
-BASE_RADIUS_M = 0.12  # a UR10 base with its cable outlet, plus a little
 WALL_MARGIN_M = 0.02  # free floor between a wall and what stands near it (the cup and tool come down there)
-BIN_CLEARANCE_M = 0.01  # floor between the tray and a bin's outer walls (1 cm thick)
 GAP_M = 0.015  # free floor between two things standing on the tray floor
 CELL_PITCH_M = 0.010  # leaf cells of a stack: 9.5 mm thick, 0.5 mm apart
 MAX_DRAWS = 2000
 GEOMETRY_TRIES = 200  # geometry draws for one structure before a new structure is drawn
 CABLE_MAX_M = 0.24  # the shipped cells' cable bins are 0.26 m inside: a longer cable lies across their walls
-BIN_OVERHANG_M = 0.05  # an object may be this much longer than its bin inside (it rests on the walls, centred)
 
 COLORS = {
     "battery_top": [0.25, 0.55, 0.85, 1],
@@ -87,9 +88,12 @@ def parse_generated(value: str) -> int:
     """``generated:S`` -> S."""
     tail = value.split(":", 1)[1]
     try:
-        return int(tail)
+        seed = int(tail)
     except ValueError:
         raise ValueError(f"'{value}': a generated pack is named generated:SEED with an integer SEED") from None
+    if seed < 0:
+        raise ValueError(f"'{value}': the SEED of generated:SEED is a whole number >= 0")
+    return seed
 
 
 def parse_pack_list(value: str) -> list[str]:
@@ -115,28 +119,6 @@ def parse_pack_list(value: str) -> list[str]:
 
 
 # ------------------------------------------------------------------------------------------------ geometry
-
-
-def _rect(cx: float, cy: float, sx: float, sy: float, yaw: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
-    return half @ np.array([[c, -s], [s, c]]).T + np.array([cx, cy])
-
-
-def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    """Do two convex polygons overlap (separating axis test)?"""
-    for poly in (a, b):
-        for i in range(len(poly)):
-            edge = poly[(i + 1) % len(poly)] - poly[i]
-            axis = np.array([-edge[1], edge[0]])
-            pa, pb = a @ axis, b @ axis
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
-                return False
-    return True
-
-
-def _inside(poly: np.ndarray, half_x: float, half_y: float) -> bool:
-    return bool(np.all(np.abs(poly[:, 0]) <= half_x) and np.all(np.abs(poly[:, 1]) <= half_y))
 
 
 # ------------------------------------------------------------------------------------------------ drawing
@@ -251,103 +233,23 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges, st: Structure) -> dict
 
 
 def check_pack(pack, cells) -> list[str]:
-    """Why ``pack`` (a PackConfig) is no good for ``cells`` (CellConfigs); empty when it is."""
-    from .config import reach_report
+    """Why ``pack`` (a PackConfig) is no good for ``cells`` (CellConfigs); empty when it is. The rules are the
+    validator's (:mod:`bt_disasm.validation.geometry`), in every cell at the generator's reach fraction."""
+    from .validation import geometry
 
-    problems: list[str] = []
-    specs = {o.name: o for o in pack.objects}
-    # covers and holds: known names, and no cycle (what must come off first never waits on itself)
-    after: dict[str, set[str]] = {n: set() for n in specs}  # object -> objects that must go before it
-    for o in pack.objects:
-        for c in o.covers:
-            for n in specs if c == "*" else [c]:
-                if n != o.name:
-                    after[n].add(o.name)
-        for held in o.holds:
-            after[held].add(o.name)
-    state: dict[str, int] = {}
-
-    def cyclic(n: str) -> bool:
-        state[n] = 1
-        for m in after[n]:
-            if state.get(m) == 1 or (m not in state and cyclic(m)):
-                return True
-        state[n] = 2
-        return False
-
-    if any(n not in state and cyclic(n) for n in specs):
-        problems.append("covers/holds form a cycle")
-    # objects standing on the same level must not overlap; everything inside the tray's inner walls
-    hx, hy = pack.tray.outer[0] / 2 - pack.tray.wall, pack.tray.outer[1] / 2 - pack.tray.wall
-    polys = {}
-    for o in pack.objects:
-        fx, fy = o.footprint
-        polys[o.name] = _rect(o.xyz[0], o.xyz[1], fx, fy, o.yaw)
-        if o.object_class != "battery_top" and not _inside(polys[o.name], hx, hy):
-            problems.append(f"{o.name} is not inside the tray")
-    for i, a in enumerate(pack.objects):
-        for b in pack.objects[i + 1 :]:
-            za = (a.xyz[2] - a.half_height, a.xyz[2] + a.half_height)
-            zb = (b.xyz[2] - b.half_height, b.xyz[2] + b.half_height)
-            # (sizes and positions are written to 0.1 mm: things that touch may seem to overlap by that much)
-            if za[0] < zb[1] - 2e-4 and zb[0] < za[1] - 2e-4 and _overlap(polys[a.name], polys[b.name]):
-                problems.append(f"{a.name} and {b.name} overlap")
-    tray = np.array(pack.tray_corners())
+    problems = [p.message for p in geometry.pack_problems(pack)]
     for cell in cells:
-        for b in cell.bins:
-            if _overlap(tray, _rect(b.center[0], b.center[1], b.size[0] + 0.02 + 2 * BIN_CLEARANCE_M, b.size[1] + 0.02 + 2 * BIN_CLEARANCE_M, 0.0)):
-                problems.append(f"the tray overlaps {cell.name}'s bin {b.name}")
-        for rb in cell.robots:
-            base = _rect(rb.base_xyz[0], rb.base_xyz[1], 2 * BASE_RADIUS_M, 2 * BASE_RADIUS_M, 0.0)
-            if _overlap(tray, base):
-                problems.append(f"the tray overlaps {cell.name}'s base of {rb.name}")
-        reach = reach_report(cell, pack, REACH_FRACTION)
-        for o in pack.objects:
-            if not any(cell.has_bin(r, o.object_class) for r in reach[o.name]):
-                problems.append(f"in {cell.name} no robot with a bin for {o.object_class} reaches {o.name}")
-            fx, fy = sorted(o.footprint, reverse=True)
-            for b in cell.bins:
-                bx, by = sorted(b.size[:2], reverse=True)
-                if b.object_class == o.object_class and (fx > bx + BIN_OVERHANG_M or fy > by + BIN_OVERHANG_M):
-                    problems.append(f"{o.name} ({fx:.2f} x {fy:.2f} m) does not fit {cell.name}'s bin {b.name}")
+        problems += [p.message for p in geometry.cell_pack_problems(cell, pack, REACH_FRACTION)]
     if not problems:  # the costlier check last: the arms at home clear of the tray and the cover
         problems += _home_clearance(pack, cells)
     return problems
 
 
-HOME_CLEARANCE_M = 0.02
-_CELL_CLIENTS: dict[str, tuple[int, list[tuple[str, int]]]] = {}  # cell name -> (client, robot bodies)
-
-
 def _home_clearance(pack, cells) -> list[str]:
-    """Arms resting at home must clear the tray and the cover (the shoulder's side offset reaches 0.25 m from
-    the base, at tray height): checked on the arms' own collision shapes."""
-    import pybullet as p
+    """The arms resting at home clear of the tray and the cover, in every cell (the validator's check)."""
+    from .validation.geometry import home_clearance_problems
 
-    from .sim.world import Box, create_static_boxes, fixture_boxes, load_arm
-
-    out = []
-    for cell in cells:
-        if cell.name not in _CELL_CLIENTS:
-            c = p.connect(p.DIRECT)
-            bodies = []
-            for rb in cell.robots:
-                body, _ = load_arm(c, rb.base_xyz, rb.base_yaw)
-                for j, v in enumerate(rb.home_q):
-                    p.resetJointState(body, j, float(v), physicsClientId=c)
-                bodies.append((rb.name, body))
-            _CELL_CLIENTS[cell.name] = (c, bodies)
-        c, bodies = _CELL_CLIENTS[cell.name]
-        boxes = [b for b in fixture_boxes(cell, pack) if b.name.startswith("tray")]
-        for o in pack.objects:
-            if o.object_class == "battery_top" and o.shape == "box":
-                boxes.append(Box(o.name, pack.world_xyz(o), tuple(o.size), yaw=pack.world_yaw(o)))
-        tray = create_static_boxes(c, boxes)
-        for name, body in bodies:
-            if p.getClosestPoints(body, tray, HOME_CLEARANCE_M, physicsClientId=c):
-                out.append(f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover")
-        p.removeBody(tray, physicsClientId=c)
-    return out
+    return [p.message for cell in cells for p in home_clearance_problems(cell, pack)]
 
 
 def shipped_cells():
@@ -398,7 +300,7 @@ def pack_yaml(data: dict[str, Any]) -> str:
 def _generate(args: argparse.Namespace) -> int:
     from rich.console import Console
 
-    err = Console(stderr=True)
+    err = Console(stderr=True, emoji=False)
     try:
         data = generate_pack_data(args.seed)
     except PackGenerationError as e:
@@ -421,22 +323,25 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
+    """The validator's checks (:mod:`bt_disasm.validation`, the arms' home clearance included) in every shipped cell."""
     from rich.console import Console
 
-    from .config import ConfigError, load_pack
+    from .validation import InputError, check_together, load_pack_checked
 
-    err = Console(stderr=True)
+    err = Console(stderr=True, emoji=False)
     try:
-        pack = load_pack(args.pack)
-    except (ConfigError, FileNotFoundError, ValueError) as e:
-        err.print(str(e), style="red", markup=False)
+        pack = load_pack_checked(args.pack)
+    except InputError as e:
+        for d in e.errors:
+            err.print(str(d), markup=False, highlight=False, soft_wrap=True)
         return 2
-    problems = check_pack(pack, shipped_cells())
-    for p in problems:
-        err.print(f"{pack.path}: {p}", markup=False)
-    if not problems:
+    cells = shipped_cells()
+    errors = [d for cell in cells for d in check_together(cell, pack)]
+    for d in errors:
+        err.print(str(d), markup=False, highlight=False, soft_wrap=True)
+    if not errors:
         print(f"{pack.path}: fits every shipped cell ({len(pack.objects)} objects)")
-    return 1 if problems else 0
+    return 1 if errors else 0
 
 
 def register(sub) -> None:
@@ -446,6 +351,9 @@ def register(sub) -> None:
     g.add_argument("--seed", type=int, required=True)
     g.add_argument("--out", default=None, help="pack file to write (default: standard output)")
     g.set_defaults(func=_generate)
-    c = psub.add_parser("check", help="check a pack against every shipped cell (overlaps, reach, bins, covers/holds)")
+    c = psub.add_parser("check", help="check a pack against every shipped cell (overlaps, reach, bins, covers/holds)",
+                        description="The validator's checks (docs/validation.md) in every shipped cell, and the arms "
+                                    "at home clear of the tray. Exit 2: the pack file has errors; 1: it does not fit "
+                                    "a shipped cell; 0: it fits them all.")
     c.add_argument("pack", help="pack file, shipped name or generated:SEED")
     c.set_defaults(func=_check)
