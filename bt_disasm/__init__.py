@@ -4,6 +4,8 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
+from . import walltime as _walltime  # noqa: E402,F401  (first: its clock marks the start of start-up)
+
 
 # PyBullet prints a banner to stderr when first imported; import it once, quietly, before anything else
 # does (see bt_disasm.sim._pybullet).

@@ -50,6 +50,7 @@ class RunOptions:
     plugins: tuple[str, ...] = ()  # extra behaviour modules (--plugin)
     include_paths: tuple[str, ...] = ()
     stall_s: float | None = None  # the no-progress watchdog (None: the cell's coordination.stall_s)
+    charge_compute: bool = False  # measured planning and perception time delays the robot's next move (sim time)
 
 
 @dataclass
@@ -64,6 +65,7 @@ class Episode:
     """One disassembly run. ``run()`` returns the report dict."""
 
     def __init__(self, opts: RunOptions, on_tick: Callable[[TickInfo], None] | None = None):
+        self.t_init = time.perf_counter()
         self.opts = opts
         self.on_tick = on_tick
         self.cell: CellConfig = load_cell(opts.cell)
@@ -116,9 +118,9 @@ class Episode:
         coordinator = Coordinator(params, tuple(self.robot_names))
         robot_bodies = {r.body for r in w.robots.values()}
         if self.cell.perception == "learned":
-            from .perception.learned import LearnedPerception
+            from .perception.lazy import LazyLearnedPerception
 
-            perception = LearnedPerception(robot_bodies=robot_bodies, threads=1)
+            perception = LazyLearnedPerception(robot_bodies=robot_bodies, threads=1)  # torch at the first look
         else:
             perception = OraclePerception({o.body: o.spec.object_class for o in w.objects.values()}, robot_bodies)
         self.services = Services(
@@ -134,6 +136,9 @@ class Episode:
             coordinator=coordinator,
         )
         motion.on_commit = coordinator.committed
+        from .probe import EpisodeProbe
+
+        self.probe = EpisodeProbe(self.services, self.robot_names, charge_compute=opts.charge_compute)
         bb = py_trees.blackboard.Client(name="executor")
         bb.register_key("/objects", access=py_trees.common.Access.WRITE)
         bb.set("/objects", model)  # the shared object list, as the paper's planner shares its ModelState list
@@ -162,13 +167,18 @@ class Episode:
         n_stops = 0
         self.stall: dict | None = None
         coordinator = self.services.coordinator
+        probe = self.probe
+        probe.start(workers)
         while True:
+            t_tick = time.perf_counter()
             self.tree.tick()
+            probe.ticked(t_tick)
             status = self.tree.root.status
             removed = sum(o.removed for o in w.objects.values())  # only Drop (in the tick) changes it
             self._coordinate(coordinator, removed)
             if self.recorder is not None:
-                self.recorder.after_tick(tick)
+                with probe.timing("recording"):
+                    self.recorder.after_tick(tick)
             if status in (py_trees.common.Status.SUCCESS, py_trees.common.Status.FAILURE):
                 break
             if coordinator.stalled(w.time):
@@ -179,7 +189,9 @@ class Episode:
             if w.time >= self.opts.time_limit_s:
                 break
             t_before = w.time
-            w.step(dt)
+            probe.sample(t_before, dt)
+            with probe.timing("physics"):
+                w.step(dt)
             tick += 1
             for n in self.robot_names:  # what each robot did during this tick
                 use = self.time_use[n]
@@ -209,8 +221,11 @@ class Episode:
         self.ticks = tick
         self.final_status = status
         report = self.report()
+        probe.activity_into(report, self.recorder)
         if self.recorder is not None:
-            self.recorder.close(report)
+            with probe.timing("recording"):
+                self.recorder.close(report)
+        probe.finish(report, self.t_init)
         return report
 
     def _coordinate(self, coordinator: Coordinator, removed: int) -> None:

@@ -53,6 +53,16 @@ def deproject(us: np.ndarray, vs: np.ndarray, depth: np.ndarray, K: np.ndarray, 
     return pc @ T_world_cam[:3, :3].T + T_world_cam[:3, 3]
 
 
+def _occupied_cells(cells: np.ndarray) -> int:
+    """How many distinct (i, j) grid cells ``cells`` (N, 2 int) covers: a bitmap over their bounding box,
+    linear in N (``np.unique(axis=0)`` sorts rows, tens of ms for a cover's 60 000 points)."""
+    lo = cells.min(axis=0)
+    span = cells.max(axis=0) - lo + 1
+    seen = np.zeros(int(span[0]) * int(span[1]), bool)
+    seen[(cells[:, 0] - lo[0]) * span[1] + (cells[:, 1] - lo[1])] = True
+    return int(np.count_nonzero(seen))
+
+
 def detection_from_mask(
     mask: np.ndarray,
     depth: np.ndarray,
@@ -84,17 +94,22 @@ def detection_from_mask(
     (cx, cy), (sx, sy), ang = rect
     if min(sx, sy) / 1000.0 < MIN_TOP_EXTENT_M:
         return None  # a side face, not a surface a cup can grip
-    cells = np.unique(np.floor(top[:, :2] / FILL_CELL_M).astype(np.int64), axis=0)
+    n_cells = _occupied_cells(np.floor(top[:, :2] / FILL_CELL_M).astype(np.int64))
     rect_cells = max(1.0, (sx / 1000.0 / FILL_CELL_M + 1) * (sy / 1000.0 / FILL_CELL_M + 1))
-    if len(cells) / rect_cells < MIN_TOP_FILL:
+    if n_cells / rect_cells < MIN_TOP_FILL:
         return None  # the top edges of two side faces (an object under another, seen round its corner)
     h, w = mask.shape
     partial = bool(us.min() == 0 or vs.min() == 0 or us.max() == w - 1 or vs.max() == h - 1)
     top_z = float(np.median(top[:, 2]))
-    ring = cv2.dilate(mask.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool) & ~mask
+    # the 2-px ring round the mask, computed in the mask's bounding box plus the dilation's reach (the same
+    # pixels as dilating the whole image, at a fraction of the cost for small masks)
+    y0, y1, x0, x1 = max(0, int(vs.min()) - 2), min(h, int(vs.max()) + 3), max(0, int(us.min()) - 2), min(w, int(us.max()) + 3)
+    sub = mask[y0:y1, x0:x1]
+    ring = cv2.dilate(sub.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool) & ~sub
     if blocked is not None and not partial:
-        partial = bool((ring & blocked).any())
+        partial = bool((ring & blocked[y0:y1, x0:x1]).any())
     rv, ru = np.nonzero(ring)
+    rv, ru = rv + y0, ru + x0
     rz = deproject(ru.astype(np.float64), rv.astype(np.float64), depth[rv, ru].astype(np.float64), K, T_world_cam)[:, 2]
     occluded = bool((rz > top_z + OCCLUDER_ABOVE_M).any())
     partial = partial or occluded

@@ -132,6 +132,8 @@ class MotionService:
         self.on_commit = None  # called (robot, time) after every commitment: the coordinator hears it moves again
         # failed queries by situation: (failures, sim time before which the same query fails at once)
         self._failed: dict[tuple, tuple[int, float]] = {}
+        # --charge-compute: robot -> sim time its computer has finished its looks and plans (empty: compute is free)
+        self.ready_at: dict[str, float] = {}
 
     # ------------------------------------------------------------------ helpers
     def controller(self, robot: str):
@@ -313,7 +315,7 @@ class MotionService:
         """Check ``traj`` in time against every other robot's commitments; commit at the earliest clear start."""
         ctrl = self.controller(robot)
         now = self.world.time
-        t0 = max(now, ctrl.busy_until)
+        t0 = max(now, ctrl.busy_until, self.ready_at.get(robot, now))
         others = {n: r.controller for n, r in self.world.robots.items() if n != robot}
         if others:
             horizon = max(c.busy_until for c in others.values())

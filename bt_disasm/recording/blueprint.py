@@ -8,7 +8,7 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-__all__ = ["STATUS_COLORS", "make_blueprint"]
+__all__ = ["ACTIVITY_COLORS", "STATUS_COLORS", "make_blueprint"]
 
 #: py_trees statuses in the state-timeline view (RGBA).
 STATUS_COLORS: dict[str, int] = {
@@ -16,6 +16,17 @@ STATUS_COLORS: dict[str, int] = {
     "SUCCESS": 0x3CC86EFF,
     "FAILURE": 0xF0503CFF,
     "INVALID": 0x7A7A7AFF,
+}
+
+#: what a robot does, in the activity view (RGBA; the same colours as the --gantt picture)
+ACTIVITY_COLORS: dict[str, int] = {
+    "perceive": 0x9B59B6FF,
+    "plan": 0xF39C12FF,
+    "move": 0x3D8BFFFF,
+    "grasp": 0x2ECC71FF,
+    "drop": 0xE74C3CFF,
+    "wait": 0xF1C40FFF,
+    "idle": 0xBDC3C7FF,
 }
 
 
@@ -77,13 +88,25 @@ def make_blueprint(
             )
         ],
     )
+    activity = rrb.StateTimelineView(
+        name="Activity",
+        origin="activity",
+        defaults=[
+            rr.StateConfiguration(
+                values=list(ACTIVITY_COLORS),
+                labels=list(ACTIVITY_COLORS),
+                colors=np.array(list(ACTIVITY_COLORS.values()), dtype=np.uint32),
+            )
+        ],
+    )
     tree_log = rrb.TextLogView(name="Tree log", origin="log/tree")
-    events = rrb.TextLogView(name="Events", origin="log", contents=["$origin/**", "- $origin/tree"])
+    events = rrb.TextLogView(name="Events", origin="log", contents=["$origin/**", "- $origin/tree", "- $origin/activity"])
+    activity_log = rrb.TextLogView(name="Activity log", origin="log/activity")
     metrics = rrb.TimeSeriesView(name="Metrics", origin="metrics")
 
     left = rrb.Vertical(
         view3d,
-        rrb.Tabs(tree, tree_log, events, active_tab=0),
+        rrb.Tabs(activity, tree, tree_log, events, activity_log, active_tab=0),
         row_shares=[3, 2],
     )
     if cameras:

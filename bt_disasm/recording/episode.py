@@ -151,6 +151,34 @@ class EpisodeRecorder:
             rec.log_scalar(tick, t, "removed", float(sum(o.removed for o in w.objects.values())))
             rec.log_scalar(tick, t, "robot_separation_m", float(ep.monitor.last_separation_m))
 
+    def log_activity(self, spans: list[dict]) -> None:
+        """The Gantt spans (``bt_disasm.activity``): per robot a state lane of what it does
+        (``activity/<robot>``) and one of the object it works on (``activity/<robot>/object``), plus a text
+        line per span in ``log/activity``. Looks and plans take no sim time; they are shown as text only."""
+        rec = self.rec
+        tick_of = lambda t: int(round(t * self.ep.cell.tick_hz))  # noqa: E731
+        by_robot: dict[str, list[dict]] = {}
+        for s in spans:
+            by_robot.setdefault(s["robot"], []).append(s)
+        for robot, ss in by_robot.items():
+            lane = f"activity/{robot}"
+            timed = sorted((s for s in ss if s["t1"] > s["t0"]), key=lambda s: s["t0"])
+            obj_prev = None
+            for s in timed:
+                rec.log_state(tick_of(s["t0"]), s["t0"], lane, s["kind"])
+                obj = s["object"] or ""
+                if obj != obj_prev:
+                    rec.log_state(tick_of(s["t0"]), s["t0"], f"{lane}/object", obj)
+                    obj_prev = obj
+            if timed:
+                rec.log_state(tick_of(timed[-1]["t1"]), timed[-1]["t1"], lane, "")
+                rec.log_state(tick_of(timed[-1]["t1"]), timed[-1]["t1"], f"{lane}/object", "")
+            for s in sorted(ss, key=lambda s: s["t0"]):
+                if s["kind"] in ("perceive", "plan") or s["t1"] - s["t0"] >= 0.05:
+                    what = f" {s['object']}" if s["object"] else ""
+                    wall = f" ({s['wall_s'] * 1e3:.0f} ms compute)" if s.get("wall_s") is not None else ""
+                    rec.log_event(tick_of(s["t0"]), s["t0"], f"{robot}: {s['kind']}{what} {s['t0']:.2f}-{s['t1']:.2f} s{wall}", "DEBUG" if s["kind"] in ("perceive", "plan") else "INFO", entity="log/activity")
+
     def close(self, report: dict) -> None:
         rec = self.rec
         w = self.ep.world

@@ -631,6 +631,17 @@ class Recorder:
         b.values[0].append(new_s)
         self._tick(tick, sim_time)
 
+    def log_state(self, tick: int, sim_time: float, entity: str, value: str) -> None:
+        """A StateChange on ``entity`` (an empty ``value`` ends the state: a gap in the timeline), buffered."""
+        self._check()
+        b = self._states.get(entity)
+        if b is None:
+            b = self._states[entity] = _RowBuffer(1)
+        b.ticks.append(int(tick))
+        b.times.append(float(sim_time))
+        b.values[0].append(str(value))
+        self._tick(tick, sim_time)
+
     def log_event(self, tick: int, sim_time: float, text: str, level: str = "INFO", entity: str = EVENTS_LOG) -> None:
         """A free-text event (claims, reservations, near misses, ...), buffered."""
         self._check()

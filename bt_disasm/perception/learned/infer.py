@@ -7,7 +7,9 @@ deterministic, costs about a millisecond, and splits rows and stacks of identica
 
 from __future__ import annotations
 
+import hashlib
 import json
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -293,6 +295,41 @@ def _joined_by_occluder(A: dict, B: dict, hull: np.ndarray, lab: np.ndarray, hei
     return explained > 0 and n_between - explained <= MERGE_MAX_UNEXPLAINED * int(np.count_nonzero(inside))
 
 
+def trace_cache_dir() -> Path:
+    """Where frozen traces of the network are kept (``BT_DISASM_CACHE``, else ``~/.cache/bt_disasm``)."""
+    return Path(os.environ.get("BT_DISASM_CACHE") or Path.home() / ".cache" / "bt_disasm")
+
+
+def traced_model(eager: nn.Module, image_size: tuple[int, int], weights: Path) -> tuple[torch.jit.ScriptModule, bool]:
+    """The frozen TorchScript trace of ``eager`` for one input size, and whether it came from the cache.
+
+    Why a cache: tracing and freezing cost about a second at every start, loading a saved trace some 10 ms;
+    the trace is the same computation, so detections do not change. The key covers the weights' bytes, the
+    torch version and the size; a cache that cannot be read or written only costs the trace."""
+    key = hashlib.sha256(weights.read_bytes()).hexdigest()[:16] if weights.is_file() else "noweights"
+    name = f"segnet_{key}_torch{torch.__version__.replace('+', '_')}_{image_size[0]}x{image_size[1]}.pt"
+    path = trace_cache_dir() / name
+    example = torch.zeros(1, 5, *image_size).contiguous(memory_format=torch.channels_last)
+    with torch.inference_mode():
+        if path.is_file():
+            try:
+                net = torch.jit.load(str(path), map_location="cpu")
+                net(example)
+                return net, True
+            except Exception:  # noqa: BLE001 - a stale or broken cache entry: trace again
+                pass
+        net = torch.jit.freeze(torch.jit.trace(eager, example))
+        net(example)  # first call optimises the graph
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        torch.jit.save(net, str(tmp))
+        os.replace(tmp, path)  # atomic: episodes in parallel may write it at once
+    except OSError:
+        pass
+    return net, False
+
+
 class LearnedPerception:
     """Instance segmentation by the shipped model; same interface as OraclePerception.
 
@@ -328,10 +365,8 @@ class LearnedPerception:
         self.min_top_z = dict(self.postprocess.get("min_top_z_m", {}) if min_top_z is None else min_top_z)
         net = net.to(memory_format=torch.channels_last)
         self._eager, self._traced_hw = _Decoded(net).eval(), tuple(image_size)
-        with torch.inference_mode():
-            example = torch.zeros(1, 5, *image_size).contiguous(memory_format=torch.channels_last)
-            self.net = torch.jit.freeze(torch.jit.trace(self._eager, example))
-            self.net(example)  # first call optimises the graph
+        wpath = Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS)
+        self.net, self.traced_from_cache = traced_model(self._eager, tuple(image_size), wpath)
         self.load_s = time.perf_counter() - t0
 
     def robot_mask(self, image: CameraImage) -> np.ndarray | None:
