@@ -13,6 +13,16 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 KINDS = ("perceive", "plan", "move", "grasp", "drop", "wait", "idle")
+#: one colour per kind (RGBA), in the Rerun activity view and the --gantt picture alike
+ACTIVITY_COLORS: dict[str, int] = {
+    "perceive": 0x9B59B6FF,
+    "plan": 0xF39C12FF,
+    "move": 0x3D8BFFFF,
+    "grasp": 0x2ECC71FF,
+    "drop": 0xE74C3CFF,
+    "wait": 0xF1C40FFF,
+    "idle": 0xBDC3C7FF,
+}
 #: segment labels committed by VacuumGrasp: the arm moves, but to take the object, not to travel
 GRASP_LABELS = frozenset({"approach", "lift", "twist", "retreat"})
 #: the deepest running node's type -> what a robot at rest is doing

@@ -12,9 +12,7 @@ from __future__ import annotations
 import json
 import statistics
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
-from multiprocessing import get_context
 from pathlib import Path
 
 from rich.console import Console
@@ -42,13 +40,15 @@ CONFIGS = (
 DEFAULT_PACK = "nissan_env200"
 
 
-def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: str | None = None, pack: str = DEFAULT_PACK) -> dict:
+def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: str | None = None, pack: str = DEFAULT_PACK,
+         charge_compute: bool = False) -> dict:
     from .executor import RunOptions, run_episode
 
     t0 = time.perf_counter()
     r = run_episode(
         RunOptions(
-            tree=cfg.tree, cell=cfg.cell, pack=pack, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0
+            tree=cfg.tree, cell=cfg.cell, pack=pack, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0,
+            charge_compute=charge_compute,
         )
     )
     idle = [v["idle_fraction"] for v in r["robots"].values()]
@@ -72,8 +72,27 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "status": r["status"],
         "stall": (r.get("stall") or {}).get("message"),
         "yields": len(r.get("yields", [])) // 2,
+        "planner": r["planner"],
+        "charge_compute": charge_compute,
+        "compute_charged_s": r.get("compute_charged_s"),
+        "objects": [{k: o[k] for k in ("name", "robot", "t_start", "t_drop", "removal_time_s", "path_length_m", "in_correct_bin")} for o in r["objects"]],
+        "path_m": {n: v["path_length_m"] for n, v in r["robots"].items()},
+        "activity": r.get("activity"),
+        "wall_breakdown_s": r.get("wall_breakdown_s"),
         "wall_s": time.perf_counter() - t0,
     }
+
+
+#: fields of a bench result that depend on the machine, not on the episode
+WALL_FIELDS = frozenset({"wall_s", "wall_breakdown_s", "activity", "task"})
+
+
+def episode_fingerprint(r: dict) -> dict:
+    """A result without its wall-clock fields (and the activity spans' measured compute): equal for the same
+    episode on any engine and machine, unless compute is charged to the clock."""
+    out = {k: v for k, v in r.items() if k not in WALL_FIELDS}
+    out["activity"] = [{k: v for k, v in s.items() if k != "wall_s"} for s in r.get("activity") or []]
+    return out
 
 
 def run_bench(
@@ -85,24 +104,53 @@ def run_bench(
     console: Console | None = None,
     perception: str | None = None,
     packs: list[str] = (DEFAULT_PACK,),
+    engine: str = "local",
+    address: str | None = None,
+    planners: list[str | None] | None = None,
+    charge_compute: tuple[bool, ...] = (False,),
 ) -> list[dict]:
+    """Every (speed, pack, configuration, seed, planner, charge) episode on ``engine``; results in task order."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+    from .engines import run_tasks
+
     console = console or Console(stderr=True)
-    tasks = [(c, s, v, pk) for v in speeds for pk in packs for c in configs for s in seeds]
-    results: list[dict] = []
+    planners = planners or [planner]
+    tasks = [(c, s, v, pl, perception, pk, cc) for v in speeds for pk in packs for c in configs for s in seeds for pl in planners for cc in charge_compute]
     columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(), TextColumn("{task.fields[last]}"))
-    with Progress(*columns, console=console) as progress, ProcessPoolExecutor(jobs, mp_context=get_context("spawn"), max_tasks_per_child=1) as pool:
+    with Progress(*columns, console=console) as progress:
         bar = progress.add_task("episodes", total=len(tasks), last="")
-        futs = {pool.submit(_one, c, s, v, planner, perception, pk): (c, s, v, pk) for c, s, v, pk in tasks}
-        for fut in as_completed(futs):
-            r = fut.result()
-            results.append(r)
+
+        def done(r: dict) -> None:
             ok = "ok" if r["removed"] == r["total"] and not r["collisions"] else "INCOMPLETE"
-            progress.update(bar, advance=1, last=f"{r['pack']} {r['cell']} {r['tree']}: {r['makespan_s']:.1f} s {ok}")
-    order = {(c.label, s, v, pk): i for i, (c, s, v, pk) in enumerate(tasks)}
-    results.sort(key=lambda r: order[(r["label"], r["seed"], r["velocity_scaling"], r["pack"])])
+            line = f"{r['pack']} {r['cell']} {r['tree']} {r['planner']}: {r['makespan_s']:.1f} s {ok}"
+            progress.update(bar, advance=1, last=line)
+            if not console.is_terminal:  # no live bar in a log file: one line per finished episode
+                console.print(f"episode {int(progress.tasks[0].completed)}/{len(tasks)}: {line} ({r['wall_s']:.0f} s wall)", markup=False, highlight=False)
+
+        results = run_tasks(_one_indexed, [(i, *t) for i, t in enumerate(tasks)], engine=engine, jobs=jobs, address=address, on_result=done)
+    results.sort(key=lambda r: r["task"])
     return results
+
+
+def _one_indexed(i: int, *task) -> dict:
+    """``_one`` with the task's index in the result, so results come back in task order from any engine."""
+    return {"task": i, **_one(*task)}
+
+
+CSV_FIELDS = ("label", "tree", "cell", "pack", "seed", "planner", "velocity_scaling", "charge_compute", "robots", "makespan_s", "removed", "total",
+              "in_correct_bin", "collisions", "protective_stops", "min_separation_m", "idle_fraction", "status", "stall", "yields", "perception", "wall_s")
+
+
+def write_csv(results: list[dict], path: Path) -> None:
+    """One row per episode (the JSON has everything; this is for spreadsheets and pandas)."""
+    import csv
+
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=CSV_FIELDS, extrasaction="ignore")
+        w.writeheader()
+        for r in results:
+            w.writerow({k: r.get(k) for k in CSV_FIELDS})
 
 
 def _per_pack_ratio(rs: list[dict], base: list[dict], invert: bool = False) -> float | None:
@@ -210,10 +258,25 @@ def plot(summary: dict, path: Path) -> None:
 
 
 def _cmd(args) -> int:
+    from .engines import EngineError
     from .packgen import parse_pack_list
 
     console = Console(width=160)
     err = Console(stderr=True)
+    if args.jobs < 1:
+        err.print("error: --jobs must be >= 1", style="red", markup=False)
+        return 2
+    if args.address and args.engine != "ray":
+        err.print("error: --address needs --engine ray", style="red", markup=False)
+        return 2
+    try:
+        if args.paper:
+            from .paper import run_paper
+
+            return run_paper(args, console)
+    except EngineError as e:
+        err.print(f"error: {e}", style="red", markup=False)
+        return 2
     try:
         packs = parse_pack_list(args.packs) if args.packs else [DEFAULT_PACK]
         speeds = [float(s) for s in (args.speeds or ("1.0" if args.packs else "1.0,0.1")).split(",")]
@@ -230,7 +293,14 @@ def _cmd(args) -> int:
     if args.robots:
         keep = {int(x) for x in args.robots.split(",")}
         configs = tuple(c for c in CONFIGS if c.tree == "paper_alternating" or int(c.cell[-1]) in keep)
-    results = run_bench(seeds, speeds, args.jobs, args.planner, configs, perception=args.perception, packs=packs)
+    try:
+        results = run_bench(seeds, speeds, args.jobs, args.planner, configs, perception=args.perception, packs=packs, engine=args.engine,
+                            address=args.address, charge_compute=(False, True) if args.charge_compute else (False,))
+    except EngineError as e:
+        err.print(f"error: {e}", style="red", markup=False)
+        return 2
+    charged = [r for r in results if r["charge_compute"]]
+    results = [r for r in results if not r["charge_compute"]]
     summary = summarize(results)
     pk = f"{len(packs)} packs ({packs[0]} .. {packs[-1]})" if len(packs) > 1 else packs[0]
     console.print(f"perception: {', '.join(sorted({r['perception'] for r in results}))}; seeds {seeds}; pack {pk}")
@@ -239,12 +309,44 @@ def _cmd(args) -> int:
         if r["removed"] != r["total"] or r["collisions"] or r.get("stall"):
             console.print(f"  {r['label']} on {r['pack']} seed {r['seed']}: {r['removed']}/{r['total']} removed, {r['collisions']} collisions"
                           + (f", stall: {r['stall']}" if r.get("stall") else ""), markup=False)
-    out = Path(args.out)
+    doc = {"seeds": seeds, "speeds": speeds, "packs": packs, "engine": args.engine, "summary": summary}
+    if charged:
+        doc["summary_compute_charged"] = summarize(charged)
+        console.print("with measured planning and perception charged to the clock (--charge-compute):")
+        print_summary(doc["summary_compute_charged"], console, len(packs))
+    out = Path(args.out or "runs/bench.json")
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"seeds": seeds, "speeds": speeds, "packs": packs, "summary": summary, "runs": results}, indent=2))
-    plot(summary, out.with_suffix(".png"))
-    console.print(f"{len(results)} episodes in {time.perf_counter() - t0:.0f} s; wrote {out} and {out.with_suffix('.png')}")
+    pictures = write_pictures(results, summary, out)
+    for r in results + charged:  # the spans of the drawn episodes are in their pictures; the rest would bloat the JSON
+        r.pop("activity", None)
+    out.write_text(json.dumps({**doc, "runs": results + charged}, indent=2))
+    write_csv(results + charged, out.with_suffix(".csv"))
+    console.print(f"{len(results) + len(charged)} episodes in {time.perf_counter() - t0:.0f} s on engine {args.engine}; wrote {out}, "
+                  f"{out.with_suffix('.csv')}, {', '.join(str(p) for p in pictures)}")
     return 0
+
+
+def write_pictures(results: list[dict], summary: dict, out: Path) -> list[Path]:
+    """The bar plot (``out``.png), makespan against robot count and speed (``out``_scaling.png), and one Gantt
+    chart per configuration and speed, of its first pack and seed (``out``_gantt/)."""
+    from .gantt import plot_gantt, plot_scaling
+
+    pictures = [out.with_suffix(".png"), out.with_name(out.stem + "_scaling.png")]
+    plot(summary, pictures[0])
+    plot_scaling(summary, pictures[1], PAPER_MAKESPAN_S)
+    gdir = out.with_name(out.stem + "_gantt")
+    drawn: set[tuple] = set()
+    for r in results:
+        key = (r["label"], r["velocity_scaling"])
+        if key in drawn or not r.get("activity"):
+            continue
+        drawn.add(key)
+        name = f"{r['label'].replace(', ', '_').replace(' ', '_').replace('(', '').replace(')', '')}_v{r['velocity_scaling']}.png"
+        plot_gantt({**r, "robots": r["per_robot"], "tree": r["tree"]}, gdir / name,
+                   f"{r['label']} on {r['pack']}, seed {r['seed']}, speed {r['velocity_scaling']}: makespan {r['makespan_s']:.1f} s")
+    if drawn:
+        pictures.append(gdir)
+    return pictures
 
 
 def register(sub) -> None:
@@ -256,5 +358,11 @@ def register(sub) -> None:
     b.add_argument("--planner", default=None)
     b.add_argument("--perception", choices=("oracle", "learned"), default=None, help="for every run (default: each cell's own)")
     b.add_argument("--robots", default="", help="robot counts to run, e.g. 1,2 (default: 1,2,3,4)")
-    b.add_argument("--out", default="runs/bench.json")
+    b.add_argument("--out", default=None, help="results JSON (default runs/bench.json; with --paper a folder, default runs/paper)")
+    b.add_argument("--paper", action="store_true",
+                   help="the paper's Tables 1 and 2 beside ours: RRT, RRTConnect, RRTstar, alternating and concurrent trees, at velocity scaling 0.1")
+    b.add_argument("--engine", choices=("local", "ray"), default="local", help="local process pool, or Ray (pip install 'bt_disasm[ray]')")
+    b.add_argument("--address", default=None, help="with --engine ray: an existing cluster (e.g. ray://head:10001 or auto); default a local Ray")
+    b.add_argument("--charge-compute", action="store_true",
+                   help="also run every episode with measured planning and perception delaying each robot's moves, and report both")
     b.set_defaults(func=_cmd)

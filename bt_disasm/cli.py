@@ -66,6 +66,7 @@ def _run(args: argparse.Namespace) -> int:
         stall_s=args.stall_after,
         rrd=None if args.no_rrd else Path(args.rrd),
         gui=args.gui,
+        charge_compute=args.charge_compute,
     )
     try:
         if opts.planner is not None:
@@ -126,6 +127,10 @@ def _run(args: argparse.Namespace) -> int:
     console.print(f"report: {out}")
     if opts.rrd is not None:
         console.print(f"recording: {opts.rrd}   (open it with: rerun {opts.rrd})")
+    if args.gantt:
+        from .gantt import plot_gantt
+
+        console.print(f"gantt: {plot_gantt(report, args.gantt)}")
     ok = report["removed"] == report["total"] and report["collisions"] == 0
     return 0 if ok else 1
 
@@ -163,6 +168,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--rrd", default="runs/latest.rrd")
     run.add_argument("--no-rrd", action="store_true", help="do not record")
     run.add_argument("--gui", action="store_true", help="PyBullet GUI (needs a display)")
+    run.add_argument("--gantt", default=None, metavar="FILE.png", help="draw each robot's activity over sim time (perceive, plan, move, grasp, drop, wait, idle)")
+    run.add_argument("--charge-compute", action="store_true",
+                     help="measured planning and perception time delays each robot's next move, as on a real robot (not reproducible to the tick)")
     run.add_argument("--groot2", nargs="?", const=1667, type=int, default=None, metavar="PORT",
                      help="serve the running tree over Groot2's protocol, as BehaviorTree.CPP's Groot2Publisher "
                           "(default port 1667; it also takes PORT+1); watch it with Groot2 or btview")

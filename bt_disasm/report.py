@@ -41,10 +41,14 @@ def object_table(report: dict) -> Table:
 
 
 def summary_table(report: dict) -> Table:
-    t = Table(title="Summary (ours vs the paper, whose robots take turns)")
+    from .paper import PAPER_SPEED
+
+    speed = report.get("velocity_scaling")
+    same_speed = speed is not None and abs(float(speed) - PAPER_SPEED) < 1e-9
+    t = Table(title="Summary (ours vs the paper, whose robots take turns; the paper ran at velocity scaling 0.1)")
     t.add_column("")
-    t.add_column("ours", justify="right")
-    t.add_column("paper", justify="right")
+    t.add_column(f"ours (velocity scaling {speed})", justify="right")
+    t.add_column("paper (velocity scaling 0.1)" if same_speed else "paper (velocity scaling 0.1: NOT comparable)", justify="right")
     paper = PAPER.get(report["planner"], {})
     names = list(report["robots"])
     t.add_row("objects removed / in the right bin", f"{report['removed']}/{report['total']} · {report['in_correct_bin']}", "24/24")
@@ -59,13 +63,31 @@ def summary_table(report: dict) -> Table:
     t.add_row("planning queries / failures", f"{pl['queries']} / {pl['failures']}", "-")
     t.add_row("planning median / p95 (ms)", f"{pl['median_ms']:.1f} / {pl['p95_ms']:.1f}", "-")
     t.add_row("wall-clock (s)", f"{report['wall_time_s']:.2f}", "-")
+    wb = report.get("wall_breakdown_s")
+    if wb:
+        t.add_row("wall: startup / tree / planning / perception / physics / recording (s)",
+                  " / ".join(f"{wb.get(k, 0.0):.1f}" for k in ("startup", "tree", "planning", "perception", "physics", "recording")), "-")
     return t
+
+
+def speed_note(report: dict) -> str:
+    """One line that says whether the makespan above may be set beside the paper's."""
+    from .paper import PAPER_SPEED
+
+    speed = float(report.get("velocity_scaling") or 0.0)
+    if abs(speed - PAPER_SPEED) < 1e-9:
+        alt = "paper_alternating" in str(report.get("tree", ""))
+        return ("Same speed as the paper (velocity scaling 0.1)" + ("; the alternating tree is the paper's protocol: like with like." if alt else
+                "; this tree runs the robots concurrently, the paper's take turns (trees/paper_alternating.yaml is its protocol)."))
+    return (f"The speeds differ: this run moved at velocity scaling {speed:g}, the paper's arms at {PAPER_SPEED}; the makespans are not "
+            f"comparable. Run with --velocity-scaling {PAPER_SPEED}, or `bt-disasm bench --paper` for Tables 1 and 2 side by side.")
 
 
 def print_report(report: dict, console: Console | None = None) -> None:
     console = console or Console()
     console.print(object_table(report))
     console.print(summary_table(report))
+    console.print(speed_note(report), markup=False)
     if report.get("stall"):
         console.print(f"STALL at t={report['stall']['t']:.1f} s: {report['stall']['message']}", style="red", markup=False)
     yields = [text for _, text in report.get("yields", []) if " yields to " in text]

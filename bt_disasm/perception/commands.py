@@ -342,7 +342,7 @@ def _eval_cmd(args: argparse.Namespace) -> int:
 
         ds = load_dataset(folder, limit=args.limit)
     try:
-        perc = LearnedPerception(weights=args.weights, threads=args.threads)
+        perc = LearnedPerception(weights=args.weights, threads=args.threads if args.threads is not None else auto_threads())
     except FileNotFoundError as e:
         err.print(f"[red]{e}[/red]")
         return 2
@@ -356,6 +356,19 @@ def _eval_cmd(args: argparse.Namespace) -> int:
         plots = write_report(report, Path(args.report), ds)
         console.print(f"report: {args.report}" + (f"; plots: {', '.join(str(p) for p in plots)}" if plots else ""))
     return 0 if not bad else 1
+
+
+def auto_threads() -> int:
+    """Torch threads for a perception process: the cores that the 1-minute load average leaves free, less one for
+    everything else the process does, at most 4, at least 1. Why: torch's threads spin while they wait, and on a
+    machine shared with other processes more threads than free cores collapse (2 threads on this 2-core machine
+    with one other process: 439 ms per frame; 1 thread: 29 ms)."""
+    n = os.cpu_count() or 1
+    try:
+        load = os.getloadavg()[0]
+    except OSError:  # not on every platform
+        load = 0.0
+    return max(1, min(4, int(n - load - 1 + 0.5)))
 
 
 def register(sub) -> None:
@@ -432,8 +445,9 @@ def register(sub) -> None:
         f"{DATA_ROOT}/data_<cell>_<packs>_seed<S>_n<N>",
     )
     e.add_argument(
-        "--threads", type=int, default=os.cpu_count() or 1,
-        help="torch threads (default: every core, as a perception process of its own would use them; episodes use 1)",
+        "--threads", type=int, default=None,
+        help="torch threads (default: the cores the load average leaves free, less one, at most 4, at least 1: a thread count "
+        "that does not collapse when the machine is shared; episodes use 1)",
     )
     e.add_argument("--report", default=None, help="JSON report path; plots are written next to it")
     e.add_argument("--quiet", action="store_true")

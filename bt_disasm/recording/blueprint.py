@@ -8,6 +8,8 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
+from bt_disasm.activity import ACTIVITY_COLORS
+
 __all__ = ["ACTIVITY_COLORS", "STATUS_COLORS", "make_blueprint"]
 
 #: py_trees statuses in the state-timeline view (RGBA).
@@ -17,18 +19,6 @@ STATUS_COLORS: dict[str, int] = {
     "FAILURE": 0xF0503CFF,
     "INVALID": 0x7A7A7AFF,
 }
-
-#: what a robot does, in the activity view (RGBA; the same colours as the --gantt picture)
-ACTIVITY_COLORS: dict[str, int] = {
-    "perceive": 0x9B59B6FF,
-    "plan": 0xF39C12FF,
-    "move": 0x3D8BFFFF,
-    "grasp": 0x2ECC71FF,
-    "drop": 0xE74C3CFF,
-    "wait": 0xF1C40FFF,
-    "idle": 0xBDC3C7FF,
-}
-
 
 def _camera_views(camera: str) -> rrb.Tabs:
     """RGB with segmentation and detections overlaid; depth in a second tab."""
