@@ -85,7 +85,7 @@ def plot_gantt(report: dict, path: Path | str, title: str | None = None) -> Path
     n = len(report["robots"])
     fig, ax = plt.subplots(figsize=(14, 1.2 + 1.1 * n))
     draw_gantt(ax, report, title)
-    ax.legend(handles=legend_handles(), loc="upper center", bbox_to_anchor=(0.5, -0.35 if n <= 2 else -0.2), ncol=len(KINDS), fontsize=8, frameon=False)
+    ax.legend(handles=legend_handles(), loc="upper center", bbox_to_anchor=(0.5, -0.28 if n <= 2 else -0.2), ncol=len(KINDS), fontsize=8, frameon=False)
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

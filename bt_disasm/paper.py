@@ -266,18 +266,19 @@ def run_paper(args, console) -> int:
     doc = compare(results)
     doc["seed"] = seed
     doc["perception"] = sorted({r["perception"] for r in results})
-    same = {p: None for p in PLANNERS}
     base = {(r["tree"], r["charge_compute"]): r for r in results if r["planner"] == PLANNERS[0]}
+    same: dict[str, dict[str, bool]] = {}
     for r in results:
         b = base.get((r["tree"], r["charge_compute"]))
         if b is not None and r["planner"] != PLANNERS[0] and not r["charge_compute"]:
-            same[r["planner"]] = (same[r["planner"]] is not False) and b["objects"] == r["objects"]
-    doc["identical_to_RRT"] = {p: v for p, v in same.items() if v is not None}
+            kind = "alternating" if r["tree"] == TREES["alternating"] else "concurrent"
+            same.setdefault(kind, {})[r["planner"]] = b["objects"] == r["objects"] and b["makespan_s"] == r["makespan_s"]
+    doc["identical_to_RRT"] = same
     print_tables(doc, console)
-    if any(doc["identical_to_RRT"].values()):
-        console.print("note: " + ", ".join(p for p, v in doc["identical_to_RRT"].items() if v)
-                      + " gave exactly the RRT run: every move of this pack succeeds as a straight joint-space segment, which is tried before any planner.",
-                      markup=False)
+    for kind, by in same.items():
+        if by and all(by.values()):
+            console.print(f"note: on the {kind} tree {', '.join(by)} gave exactly the RRT run: every move there succeeds as a straight joint-space "
+                          "segment, which is tried before any planner.", markup=False)
     console.print(f"the other planners' per-object tables: {out_dir / 'paper.md'}", markup=False)
     j, m = write(doc, out_dir)
     pictures = [plot_removal_times([{"object": r["object"], **{p: doc["planners"][p]["rows"][i] for p in doc["planners"]}}

@@ -11,6 +11,7 @@ import hashlib
 import json
 import os
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -310,7 +311,8 @@ def traced_model(eager: nn.Module, image_size: tuple[int, int], weights: Path) -
     name = f"segnet_{key}_torch{torch.__version__.replace('+', '_')}_{image_size[0]}x{image_size[1]}.pt"
     path = trace_cache_dir() / name
     example = torch.zeros(1, 5, *image_size).contiguous(memory_format=torch.channels_last)
-    with torch.inference_mode():
+    with torch.inference_mode(), warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # torch.jit.load/save: "deprecated, use torch.export"
         if path.is_file():
             try:
                 net = torch.jit.load(str(path), map_location="cpu")
@@ -323,7 +325,9 @@ def traced_model(eager: nn.Module, image_size: tuple[int, int], weights: Path) -
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        torch.jit.save(net, str(tmp))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)
+            torch.jit.save(net, str(tmp))
         os.replace(tmp, path)  # atomic: episodes in parallel may write it at once
     except OSError:
         pass
