@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -37,11 +38,12 @@ def grab(info):
         images.append(ep.services.cameras[ep.robot_names[(info.tick // 45) % len(ep.robot_names)]].capture())
 ep.on_tick = grab
 ep.run()
-ts, nets = [], []
+ts, cpu, nets = [], [], []
 for im in images:
-    t = time.perf_counter(); perc.detect(im); ts.append(time.perf_counter() - t)
+    t, c = time.perf_counter(), time.process_time(); perc.detect(im); ts.append(time.perf_counter() - t); cpu.append(time.process_time() - c)
     nets.append(perc.last_timing["net_ms"])
 print(json.dumps({"frames": len(images), "ms_median": statistics.median(ts) * 1e3, "ms_p95": sorted(ts)[int(0.95 * (len(ts) - 1))] * 1e3,
+                  "cpu_ms_median": statistics.median(cpu) * 1e3,
                   "net_ms_median": statistics.median(nets), "threads": __import__("torch").get_num_threads()}))
 ep.close()
 """
@@ -54,14 +56,25 @@ def _load() -> str:
         return "?"
 
 
-def _report(args: list[str], env=None) -> dict:
+def _child_cpu() -> float:
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
+def _timed(cmd: list[str]) -> tuple[float, float]:
+    """Wall and CPU seconds (user + system, every thread) of one command in a fresh process. On a shared machine
+    the wall time grows with the load; the CPU time hardly does, and bounds what an idle machine would take."""
+    c, t = _child_cpu(), time.perf_counter()
+    subprocess.run(cmd, cwd=REPO, check=False, capture_output=True)
+    return time.perf_counter() - t, _child_cpu() - c
+
+
+def _report(args: list[str]) -> dict:
     with tempfile.TemporaryDirectory() as d:
         rep = Path(d) / "r.json"
-        t = time.perf_counter()
-        subprocess.run([str(BIN / "bt-disasm"), *args, "--report", str(rep)], cwd=REPO, check=False, capture_output=True, env=env)
-        wall = time.perf_counter() - t
+        wall, cpu = _timed([str(BIN / "bt-disasm"), *args, "--report", str(rep)])
         r = json.loads(rep.read_text())
-        r["_process_wall_s"] = wall
+        r["_process_wall_s"], r["_process_cpu_s"] = wall, cpu
         return r
 
 
@@ -76,12 +89,9 @@ def main() -> int:
     print(f"load average before: {out['load_before']} ({os.cpu_count()} cores)")
 
     # validate: the whole command, process start to exit
-    ts = []
-    for _ in range(a.runs):
-        t = time.perf_counter()
-        subprocess.run([str(BIN / "bt-disasm"), "validate", "trees/disassembly.yaml"], cwd=REPO, check=True, capture_output=True)
-        ts.append(time.perf_counter() - t)
-    out["validate_s"] = statistics.median(ts)
+    runs = [_timed([str(BIN / "bt-disasm"), "validate", "trees/disassembly.yaml"]) for _ in range(a.runs)]
+    out["validate_s"] = statistics.median(w for w, _ in runs)
+    out["validate_cpu_s"] = statistics.median(c for _, c in runs)
 
     # the default episode with recording (learned perception, the cell's default): start-up and the whole run
     eps = []
@@ -89,6 +99,7 @@ def main() -> int:
         for _ in range(a.episode_runs):
             eps.append(_report(["run", "trees/disassembly.yaml", "--seed", "0", "--rrd", str(Path(d) / "x.rrd"), "--quiet"]))
     out["episode_wall_s"] = statistics.median(r["_process_wall_s"] for r in eps)
+    out["episode_cpu_s"] = statistics.median(r["_process_cpu_s"] for r in eps)
     out["startup_s"] = statistics.median(r["wall_breakdown_s"]["startup"] for r in eps)
     out["sim_time_s"] = eps[0]["sim_time_s"]
     out["makespan_s"] = eps[0]["makespan_s"]
@@ -113,13 +124,14 @@ def main() -> int:
         "perception <= 30 ms/frame (1 thread, render excluded)": out["perception"]["ms_median"] <= 30.0,
     }
     out["targets"] = targets
-    print(f"validate: {out['validate_s']:.2f} s (median of {a.runs})")
-    print(f"default episode (learned, recording): {out['episode_wall_s']:.2f} s wall for {out['sim_time_s']:.1f} s sim "
-          f"(real-time factor {out['real_time_factor']:.1f}); start-up to first tick {out['startup_s']:.2f} s (median of {a.episode_runs})")
+    print(f"validate: {out['validate_s']:.2f} s wall, {out['validate_cpu_s']:.2f} s CPU (medians of {a.runs})")
+    print(f"default episode (learned, recording): {out['episode_wall_s']:.2f} s wall, {out['episode_cpu_s']:.2f} s CPU for {out['sim_time_s']:.1f} s sim "
+          f"(real-time factor {out['real_time_factor']:.1f} wall, {out['sim_time_s'] / out['episode_cpu_s']:.1f} CPU); "
+          f"start-up to first tick {out['startup_s']:.2f} s (medians of {a.episode_runs})")
     print("  breakdown (medians, s): " + ", ".join(f"{k} {v:.2f}" for k, v in out["episode_breakdown_s"].items()))
     print(f"start-up, oracle, no recording: {out['startup_oracle_no_rrd_s']:.2f} s")
     p = out["perception"]
-    print(f"perception: {p['ms_median']:.1f} ms/frame median, p95 {p['ms_p95']:.1f} ms, network {p['net_ms_median']:.1f} ms "
+    print(f"perception: {p['ms_median']:.1f} ms/frame median wall, {p['cpu_ms_median']:.1f} ms CPU, p95 {p['ms_p95']:.1f} ms, network {p['net_ms_median']:.1f} ms "
           f"({p['frames']} frames of the default episode, {p['threads']} thread)")
     print(f"load average after: {out['load_after']}")
     for k, ok in targets.items():
