@@ -71,8 +71,8 @@ def _run_ray(fn, tasks, jobs, address, on_result) -> list[dict]:
         try:
             if address:
                 ray.init(address=address, **kwargs)
-            else:  # a local Ray of `jobs` CPUs, gone when this command ends
-                ray.init(num_cpus=jobs, **kwargs)
+            else:  # a new local Ray of `jobs` CPUs, gone when this command ends (never a cluster found by chance)
+                ray.init(address="local", num_cpus=jobs, **kwargs)
         except Exception as e:  # noqa: BLE001 - Ray raises ConnectionError, RuntimeError, ...
             raise EngineError(f"cannot start or reach Ray{' at ' + address if address else ''}: {e}") from e
     try:

@@ -56,3 +56,10 @@ def test_unknown_engine_and_missing_ray_are_clear_errors(monkeypatch):
     monkeypatch.setattr(builtins, "__import__", no_ray)
     with pytest.raises(EngineError, match=r"pip install 'bt_disasm\[ray\]'"):
         run_tasks(len, [("x",)], engine="ray")
+
+
+def test_bench_address_without_the_ray_engine_is_a_usage_error(capsys):
+    from bt_disasm.cli import main
+
+    assert main(["bench", "--address", "auto", "--seeds", "1"]) == 2
+    assert "--address needs --engine ray" in capsys.readouterr().err

@@ -49,3 +49,18 @@ def test_wall_breakdown_adds_up(episode):
 def test_the_picture_is_a_png(episode):
     _, png = episode
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+
+
+def test_charged_compute_delays_the_moves_and_is_reported():
+    from bt_disasm.executor import RunOptions, run_episode
+
+    opts = dict(cell="ur10_x1", pack="generated:1", perception="oracle", seed=0)
+    free = run_episode(RunOptions(**opts))
+    charged = run_episode(RunOptions(**opts, charge_compute=True))
+    assert free["charge_compute"] is False and "compute_charged_s" not in free
+    assert charged["removed"] == charged["total"]
+    spent = charged["compute_charged_s"]["ur10_1"]
+    assert spent > 0
+    # every look and plan made at rest delays the next move; compute hidden behind a move does not
+    assert free["makespan_s"] < charged["makespan_s"] <= free["makespan_s"] + spent + 1.0
+    assert any(s["kind"] == "plan" and s["t1"] > s["t0"] for s in charged["activity"])
