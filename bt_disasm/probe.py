@@ -129,3 +129,12 @@ class EpisodeProbe:
             self.clock.detail["perception/load"] = perc.load_s
         report["wall_breakdown_s"] = self.clock.breakdown(t_end - start, self.tick_s)
         report["charge_compute"] = self.charge_compute
+
+
+def without_wall_time(report: dict) -> dict:
+    """``report`` less what depends on the machine and its load (wall times, measured compute): what two runs
+    of the same seed share exactly (without ``--charge-compute``)."""
+    out = {k: v for k, v in report.items() if k not in ("wall_time_s", "wall_breakdown_s", "compute_charged_s")}
+    if "activity" in out:
+        out["activity"] = [{k: v for k, v in s.items() if k != "wall_s"} for s in out["activity"]]
+    return out

@@ -5,6 +5,7 @@ import json
 import pytest
 
 from bt_disasm.cli import main
+from bt_disasm.probe import without_wall_time
 
 
 @pytest.mark.parametrize(
@@ -30,9 +31,8 @@ def test_same_seed_same_report(tmp_path):
     for k in range(2):
         out = tmp_path / f"r{k}.json"
         main(["run", "--seed", "3", "--time-limit", "25", "--report", str(out), "--no-rrd", "--quiet"])
-        r = json.loads(out.read_text())
-        for key in ("wall_time_s", "planning"):
-            r.pop(key)
+        r = without_wall_time(json.loads(out.read_text()))
+        r.pop("planning")
         reports.append(r)
     assert reports[0] == reports[1]
     assert reports[0]["removed"] > 0

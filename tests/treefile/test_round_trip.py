@@ -13,6 +13,7 @@ from py_trees.parsers.behaviour_tree_xml import parse_behaviour_tree_xml
 from py_trees.ports_utils import strip_trailing_uuid4
 
 from bt_disasm.config import load_cell
+from bt_disasm.probe import without_wall_time
 from bt_disasm.treefile import build_tree, load_tree, parse_tree_file
 from bt_disasm.treefile.btcpp import registration
 from bt_disasm.treefile.commands import export_xml
@@ -72,8 +73,8 @@ def _report(tmp_path: Path, tree: Path, tag: str) -> dict:
     code = f"import sys; from bt_disasm.cli import main; sys.exit(main({argv!r}))"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert done.returncode in (0, 1), f"run {tree} failed with {done.returncode}:\n{done.stderr[-2000:]}"
-    report = json.loads(out.read_text())
-    for key in ("wall_time_s", "planning", "tree"):
+    report = without_wall_time(json.loads(out.read_text()))
+    for key in ("planning", "tree"):
         report.pop(key, None)
     return report
 
