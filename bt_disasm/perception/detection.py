@@ -73,14 +73,21 @@ def detection_from_mask(
     camera: str,
     blocked: np.ndarray | None = None,
     instance_hint: int | None = None,
+    box: tuple[int, int, int, int] | None = None,
 ) -> Detection | None:
     """A Detection from a boolean mask, or None if no usable top face is visible.
 
     ``blocked`` marks pixels of things that may occlude (robots): a mask touching them or the image border is
     flagged ``partial``. One beside anything well above its top face (an arm, a carried object) is also
-    ``occluded``: its footprint and grasp point are likely those of the visible part only.
+    ``occluded``: its footprint and grasp point are likely those of the visible part only. ``box`` (x, y, w,
+    h), when known, must contain the whole mask; it only saves scanning the rest of the image.
     """
-    vs, us = np.nonzero(mask)
+    if box is not None:  # (x, y, w, h) that holds every mask pixel: the same pixels, in the same order, sooner
+        x, y, bw, bh = box
+        vs, us = np.nonzero(mask[y : y + bh, x : x + bw])
+        vs, us = vs + y, us + x
+    else:
+        vs, us = np.nonzero(mask)
     if len(us) < MIN_TOP_PIXELS:
         return None
     pts = deproject(us.astype(np.float64), vs.astype(np.float64), depth[vs, us].astype(np.float64), K, T_world_cam)

@@ -413,7 +413,7 @@ class LearnedPerception:
         any object of its class shows (``min_top_width``), or whose top lies below the lowest any object of its
         class has (``min_top_z``: the bare tray floor is no leaf cell)."""
         cls = self.classes[inst.class_index]
-        det = detection_from_mask(inst.mask, image.depth_m, image.K, image.T_world_cam, cls, inst.score, image.robot, blocked)
+        det = detection_from_mask(inst.mask, image.depth_m, image.K, image.T_world_cam, cls, inst.score, image.robot, blocked, box=inst.bounds())
         if det is not None and min(det.footprint[2], det.footprint[3]) < self.min_top_width.get(cls, 0.0):
             return None
         if det is not None and det.top_z < self.min_top_z.get(cls, -np.inf):
