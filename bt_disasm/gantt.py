@@ -100,22 +100,26 @@ def plot_scaling(summary: dict, path: Path | str, paper_makespan_s: float | None
     fig, axes = plt.subplots(1, len(summary), figsize=(5.5 * len(summary), 4), squeeze=False)
     for ax, (speed, rows) in zip(axes[0], summary.items()):
         conc = sorted(((r["robots"], r) for k, r in rows.items() if not k.startswith("alternating")), key=lambda x: x[0])
+        top = max(r["makespan_max_s"] for r in rows.values())
+        ticks = {r["robots"] for r in rows.values()}
         if conc:
             xs = [n for n, _ in conc]
             med = [r["makespan_median_s"] for _, r in conc]
             lo = [r["makespan_median_s"] - r["makespan_min_s"] for _, r in conc]
             hi = [r["makespan_max_s"] - r["makespan_median_s"] for _, r in conc]
             ax.errorbar(xs, med, yerr=[lo, hi], marker="o", capsize=3, label="concurrent (default tree)")
-            ax.set_xticks(xs)
         alt = rows.get("alternating (paper)")
-        if alt:
-            ax.errorbar([alt["robots"]], [alt["makespan_median_s"]], yerr=[[alt["makespan_median_s"] - alt["makespan_min_s"]], [alt["makespan_max_s"] - alt["makespan_median_s"]]],
+        if alt:  # beside the concurrent point of the same robot count
+            ax.errorbar([alt["robots"] + 0.12], [alt["makespan_median_s"]], yerr=[[alt["makespan_median_s"] - alt["makespan_min_s"]], [alt["makespan_max_s"] - alt["makespan_median_s"]]],
                         marker="s", color="#777", capsize=3, ls="none", label="alternating (paper's protocol)")
         if paper_makespan_s and abs(float(speed) - 0.1) < 1e-9:
             ax.axhline(paper_makespan_s, color="r", ls="--", label=f"paper ({paper_makespan_s} s)")
+            top = max(top, paper_makespan_s)
+        ax.set_xticks(sorted(ticks))
+        ax.set_xlim(min(ticks) - 0.5, max(ticks) + 0.5)
         ax.set_xlabel("robots")
         ax.set_ylabel("makespan (s)")
-        ax.set_ylim(bottom=0)
+        ax.set_ylim(0, top * 1.15)
         ax.set_title(f"velocity scaling {speed}")
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
