@@ -76,24 +76,29 @@ class ActivityLog:
             return
         self._instants.append((robot, kind, t, t + sim_s, record, wall_s))
 
-    def spans(self) -> list[Span]:
+    def spans(self, kept: list | None = None) -> list[Span]:
+        """The spans so far. ``kept``: the removal records that count (the removal log's); an attempt given up
+        before its drop is named ``class#track (given up)``."""
         for robot, cur in self._open.items():
             self._spans.append((robot, cur[0], cur[1], cur[3], cur[2]))
         self._open = {}
-        out = [Span(r, k, round(t0, 3), round(t1, 3), _name(rec)) for r, k, t0, t1, rec in self._spans]
-        out += [Span(r, k, round(t0, 3), round(t1, 3), _name(rec), round(w, 4)) for r, k, t0, t1, rec, w in self._instants]
+        ids = None if kept is None else {id(r) for r in kept}
+        out = [Span(r, k, round(t0, 3), round(t1, 3), _name(rec, ids)) for r, k, t0, t1, rec in self._spans]
+        out += [Span(r, k, round(t0, 3), round(t1, 3), _name(rec, ids), round(w, 4)) for r, k, t0, t1, rec, w in self._instants]
         out.sort(key=lambda s: (self.robots.index(s.robot) if s.robot in self.robots else 99, s.t0, KINDS.index(s.kind)))
         return out
 
-    def report(self) -> list[dict]:
-        return [asdict(s) for s in self.spans()]
+    def report(self, kept: list | None = None) -> list[dict]:
+        return [asdict(s) for s in self.spans(kept)]
 
 
-def _name(record: Any) -> str | None:
+def _name(record: Any, kept: set[int] | None = None) -> str | None:
     """The object a removal record is about: its name once grasped (records are filled in as the removal
     goes on, so early spans get it too), else the class and track it was claimed as."""
     if record is None:
         return None
+    if kept is not None and id(record) not in kept:
+        return f"{record.object_class}#{record.track_id} (given up)"
     if getattr(record, "name", None):
         return record.name
     return f"{record.object_class}#{record.track_id}"

@@ -30,7 +30,7 @@ def _rgb(kind: str) -> tuple[float, float, float]:
 
 
 def _short(name: str) -> str:
-    return name.replace("Leaf_Cell_", "LC").replace("Battery_Top", "Top").replace("Battery_Module", "Module").replace("Screw_", "S").replace("Cable_", "C")
+    return name.replace(" (given up)", "?").replace("Leaf_Cell_", "LC").replace("Battery_Top", "Top").replace("Battery_Module", "Module").replace("Screw_", "S").replace("Cable_", "C")
 
 
 def draw_gantt(ax, report: dict, title: str | None = None) -> None:

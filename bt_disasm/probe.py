@@ -108,7 +108,7 @@ class EpisodeProbe:
 
     # --------------------------------------------------------------- results
     def activity_into(self, report: dict, recorder: Any = None) -> None:
-        spans = self.activity.report()
+        spans = self.activity.report(kept=self.sv.removals.records)
         report["activity"] = spans
         report["activity_s"] = summarize(spans)
         if self.charge_compute:

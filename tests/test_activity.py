@@ -76,3 +76,13 @@ def test_wall_clock_counts_nested_calls_once():
     b = clock.breakdown(total_s=10.0, tick_s=1.0)
     assert b["tree"] == round(max(0.0, 1.0 - clock.seconds["planning"]), 3)
     assert abs(sum(b[k] for k in ("startup", "tree", "planning", "perception", "physics", "recording", "other")) - 10.0) < 0.01
+
+
+def test_an_attempt_given_up_is_named_so():
+    kept = ObjectRecord(track_id=1, object_class="screw", robot="r1", t_start=0.0, name="Screw_1")
+    dropped = ObjectRecord(track_id=2, object_class="leaf_cell", robot="r1", t_start=0.2)
+    log = ActivityLog(["r1"])
+    log.sample(0.0, 0.1, "r1", "pregrasp", True, "PlanMove", kept)
+    log.sample(0.1, 0.1, "r1", None, True, "PlanMove", dropped)
+    names = [s["object"] for s in log.report(kept=[kept])]
+    assert names == ["Screw_1", "leaf_cell#2 (given up)"]
