@@ -8,7 +8,9 @@ import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-__all__ = ["STATUS_COLORS", "make_blueprint"]
+from bt_disasm.activity import ACTIVITY_COLORS
+
+__all__ = ["ACTIVITY_COLORS", "STATUS_COLORS", "make_blueprint"]
 
 #: py_trees statuses in the state-timeline view (RGBA).
 STATUS_COLORS: dict[str, int] = {
@@ -17,7 +19,6 @@ STATUS_COLORS: dict[str, int] = {
     "FAILURE": 0xF0503CFF,
     "INVALID": 0x7A7A7AFF,
 }
-
 
 def _camera_views(camera: str) -> rrb.Tabs:
     """RGB with segmentation and detections overlaid; depth in a second tab."""
@@ -77,13 +78,25 @@ def make_blueprint(
             )
         ],
     )
+    activity = rrb.StateTimelineView(
+        name="Activity",
+        origin="activity",
+        defaults=[
+            rr.StateConfiguration(
+                values=list(ACTIVITY_COLORS),
+                labels=list(ACTIVITY_COLORS),
+                colors=np.array(list(ACTIVITY_COLORS.values()), dtype=np.uint32),
+            )
+        ],
+    )
     tree_log = rrb.TextLogView(name="Tree log", origin="log/tree")
-    events = rrb.TextLogView(name="Events", origin="log", contents=["$origin/**", "- $origin/tree"])
+    events = rrb.TextLogView(name="Events", origin="log", contents=["$origin/**", "- $origin/tree", "- $origin/activity"])
+    activity_log = rrb.TextLogView(name="Activity log", origin="log/activity")
     metrics = rrb.TimeSeriesView(name="Metrics", origin="metrics")
 
     left = rrb.Vertical(
         view3d,
-        rrb.Tabs(tree, tree_log, events, active_tab=0),
+        rrb.Tabs(activity, tree, tree_log, events, activity_log, active_tab=0),
         row_shares=[3, 2],
     )
     if cameras:
