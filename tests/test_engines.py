@@ -14,7 +14,7 @@ TINY = dict(
     planner=None,
     configs=(Config("concurrent, 1 robot", "disassembly", "ur10_x1"),),
     perception="oracle",
-    packs=["generated:1"],  # 4 objects: a few seconds per episode
+    packs=["generated:31"],  # 4 objects: a few seconds per episode
 )
 
 
@@ -30,7 +30,7 @@ def test_local_pool_runs_every_episode_in_task_order(local_results, tmp_path):
     write_csv(local_results, csv)
     lines = csv.read_text().splitlines()
     assert lines[0].startswith("label,tree,cell,pack,seed,planner")
-    assert len(lines) == 3 and ",generated:1,0," in lines[1] and ",generated:1,1," in lines[2]
+    assert len(lines) == 3 and ",generated:31,0," in lines[1] and ",generated:31,1," in lines[2]
 
 
 @pytest.mark.skipif(not ray_available(), reason="Ray is an optional extra (pip install 'bt_disasm[ray]')")

@@ -13,7 +13,7 @@ from bt_disasm.cli import main
 @pytest.fixture(scope="module")
 def episode(tmp_path_factory):
     d = tmp_path_factory.mktemp("gantt")
-    code = main(["run", "--cell", "ur10_x2", "--pack", "generated:1", "--perception", "oracle", "--no-rrd", "--quiet",
+    code = main(["run", "--cell", "ur10_x2", "--pack", "generated:31", "--perception", "oracle", "--no-rrd", "--quiet",
                  "--report", str(d / "r.json"), "--gantt", str(d / "g.png")])
     assert code == 0
     return json.loads((d / "r.json").read_text()), d / "g.png"
@@ -54,7 +54,7 @@ def test_the_picture_is_a_png(episode):
 def test_charged_compute_delays_the_moves_and_is_reported():
     from bt_disasm.executor import RunOptions, run_episode
 
-    opts = dict(cell="ur10_x1", pack="generated:1", perception="oracle", seed=0)
+    opts = dict(cell="ur10_x1", pack="generated:31", perception="oracle", seed=0)
     free = run_episode(RunOptions(**opts))
     charged = run_episode(RunOptions(**opts, charge_compute=True))
     assert free["charge_compute"] is False and "compute_charged_s" not in free
