@@ -59,6 +59,7 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "velocity_scaling": speed,
         "robots": len(r["robots"]),
         "makespan_s": r["makespan_s"],
+        "serial_s": r.get("serial_s"),
         "removed": r["removed"],
         "in_correct_bin": r["in_correct_bin"],
         "perception": r["perception"],
@@ -165,6 +166,16 @@ def _per_pack_ratio(rs: list[dict], base: list[dict], invert: bool = False) -> f
     return statistics.median(ratios) if ratios else None
 
 
+def speedup_bound(one_robot: list[dict], n: int) -> float | None:
+    """The most N robots could gain over one, median over packs and seeds: one robot's makespan T1 over
+    ``serial + (T1 - serial) / N``, where ``serial`` is when one robot grasped what covers everything (no other
+    robot can start before that). An estimate, not a proof (N robots' bins may lie nearer than one robot's), but
+    it shows how much of a speed-up the packs leave room for."""
+    bounds = [r["makespan_s"] / (r["serial_s"] + (r["makespan_s"] - r["serial_s"]) / n) for r in one_robot
+              if r["makespan_s"] and r.get("serial_s") is not None and r["removed"] == r["total"]]
+    return statistics.median(bounds) if bounds else None
+
+
 def summarize(results: list[dict]) -> dict:
     """Medians per (speed, config) and the ratios the benchmark exists for."""
     out: dict = {}
@@ -200,6 +211,7 @@ def summarize(results: list[dict]) -> dict:
             # on the same pack and seed, then the median: packs differ far more than configurations do
             row["ratio_vs_alternating"] = _per_pack_ratio(rs, alt_rows) if alt_rows else None
             row["speedup_vs_1_robot"] = _per_pack_ratio(rs, one_rows, invert=True) if one_rows else None
+            row["speedup_bound"] = speedup_bound(one_rows, row["robots"]) if one_rows else None
         out[str(speed)] = rows
     return out
 
@@ -208,7 +220,7 @@ def print_summary(summary: dict, console: Console, packs: int = 1) -> None:
     over = f"{packs} packs" if packs > 1 else "seeds"
     for speed, rows in summary.items():
         t = Table(title=f"velocity scaling {speed} — medians over {over} (ratios: median over packs and seeds of the same pack's ratio)")
-        cols = ("configuration", "robots", "completed", "removed %", "makespan s (min-max)", "vs alternating", "speed-up vs 1", "idle+wait")
+        cols = ("configuration", "robots", "completed", "removed %", "makespan s (min-max)", "vs alternating", "speed-up vs 1", "bound", "idle+wait")
         cols += ("stops", "collisions", "stalls", "min sep m", "wall s/episode (max)")
         for col in cols:
             t.add_column(col, justify="left" if col == "configuration" else "right")
@@ -221,6 +233,7 @@ def print_summary(summary: dict, console: Console, packs: int = 1) -> None:
                 f"{r['makespan_median_s']:.1f} ({r['makespan_min_s']:.1f}-{r['makespan_max_s']:.1f})",
                 f"{r['ratio_vs_alternating']:.3f}" if r["ratio_vs_alternating"] else "-",
                 f"{r['speedup_vs_1_robot']:.2f}x" if r["speedup_vs_1_robot"] else "-",
+                f"{r['speedup_bound']:.2f}x" if r.get("speedup_bound") else "-",
                 f"{r['idle_fraction_median']:.2f}",
                 str(r["protective_stops"]),
                 str(r["collisions"]),

@@ -363,6 +363,9 @@ class Episode:
             "in_correct_bin": sum(o["in_correct_bin"] for o in objects),
             "total": len(objects),
             "makespan_s": _r(max((o["t_drop"] for o in objects if o["t_drop"] is not None), default=0.0)),
+            # nothing else can start before what covers everything is grasped: the serial part of the work
+            "serial_s": _r(max(serial)) if (serial := [o["t_grasp"] for o, spec in zip(objects, self.pack.objects)
+                                                         if "*" in spec.covers and o["t_grasp"] is not None]) else None,
             "sim_time_s": _r(w.time),
             "collisions": len(self.monitor.collisions),
             "protective_stops": len(self.monitor.protective_stops),

@@ -1,0 +1,34 @@
+"""The bench's summary: ratios taken pack by pack, and the speed-up the packs leave room for (no simulator)."""
+
+from __future__ import annotations
+
+import pytest
+
+from bt_disasm.bench import speedup_bound, summarize
+
+
+def _run(label: str, robots: int, pack: str, makespan: float, serial: float | None = 2.0, removed: int = 5) -> dict:
+    return {"label": label, "robots": robots, "pack": pack, "seed": 0, "velocity_scaling": 1.0, "makespan_s": makespan,
+            "serial_s": serial, "removed": removed, "total": 5, "in_correct_bin": removed, "idle_fraction": 0.1,
+            "protective_stops": 0, "collisions": 0, "min_separation_m": 0.1, "wall_s": 1.0}
+
+
+def test_speedup_bound_is_amdahls_law_over_the_serial_cover():
+    one = [_run("concurrent, 1 robot", 1, "a", 102.0, serial=2.0)]
+    assert speedup_bound(one, 2) == pytest.approx(102.0 / (2.0 + 50.0))
+    assert speedup_bound(one, 1) == pytest.approx(1.0)
+    # with no serial part N robots could gain N; an unfinished run or one without a cover says nothing
+    assert speedup_bound([_run("x", 1, "a", 60.0, serial=0.0)], 3) == pytest.approx(3.0)
+    assert speedup_bound([_run("x", 1, "a", 60.0, removed=4), _run("x", 1, "b", 60.0, serial=None)], 2) is None
+
+
+def test_summary_takes_speedups_and_bounds_pack_by_pack():
+    results = [
+        _run("concurrent, 1 robot", 1, "a", 100.0), _run("concurrent, 1 robot", 1, "b", 40.0),
+        _run("concurrent, 2 robots", 2, "a", 55.0), _run("concurrent, 2 robots", 2, "b", 25.0),
+    ]
+    rows = summarize(results)["1.0"]
+    two = rows["concurrent, 2 robots"]
+    assert two["speedup_vs_1_robot"] == pytest.approx((100 / 55 + 40 / 25) / 2)
+    assert two["speedup_bound"] == pytest.approx((100 / 51 + 40 / 21) / 2)
+    assert two["speedup_vs_1_robot"] <= two["speedup_bound"]
