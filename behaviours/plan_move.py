@@ -43,6 +43,7 @@ class PlanMove(DisasmBehaviour):
         self._give_up_at = self.now + p.conflict_give_up_s
         self._detour_until = self.now + p.detour_wait_s
         self._corridor = None
+        self._drop_poses: list[np.ndarray] = []
         self._replan = False  # the committed segment is an escape lift: plan the move itself after it
         self._last_plan = None  # (situation, goal_q, trajectory): a retry in the same situation reuses the plan
         if self.get_input("goal") == "pregrasp":
@@ -95,7 +96,8 @@ class PlanMove(DisasmBehaviour):
             raise MotionError(f"unknown goal '{goal}' (goals: {', '.join(GOALS)})")
         tr = self.objects.tracks[self.get_input("target")]
         if goal == "drop":
-            return motion.ik_goal(robot, pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m), q_ref)
+            self._drop_poses = pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m)
+            return motion.ik_goal(robot, self._drop_poses, q_ref)
         ignore = pick.stack_bodies(motion, self.objects, tr)
         others = motion.others_rest(robot)
 
@@ -133,7 +135,11 @@ class PlanMove(DisasmBehaviour):
             goal_q = self._goal_q(goal)
             if np.max(np.abs(goal_q - motion.start_q(robot))) < 1e-6:
                 return None
-            traj = motion.plan_to(robot, goal_q, goal, planner=self.get_input("planner") or None)
+            planner = self.get_input("planner") or None
+            if goal == "drop":  # over the bin any posture will do: another one if the nearest has no path
+                goal_q, traj = motion.plan_to_any(robot, goal_q, self._drop_poses, goal, planner)
+            else:
+                traj = motion.plan_to(robot, goal_q, goal, planner=planner)
             self._last_plan = (situation, goal_q, traj)
         if self.now < self._detour_until and motion.others_rest(robot):
             pick.check_detour(motion, robot, goal, goal_q, traj.duration, self.params.detour_ratio, self.params.detour_slack_s)

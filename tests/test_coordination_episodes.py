@@ -35,3 +35,13 @@ def test_no_progress_ends_the_episode_with_a_stall_report(tmp_path):
     assert r["stall"] is not None and 4.0 <= r["stall"]["t"] < 4.2
     assert r["stall"]["message"].startswith("nothing removed for 4 s")
     assert "dawdle" in r["stall"]["message"]  # where the tree stood
+
+
+def test_a_cover_the_nearest_posture_cannot_carry_goes_to_its_bin_in_another():
+    """One robot, a large turned cover: the IK solution over the bin nearest the lift pose has no path with
+    the cover held (the planner gives up every time and the run stalled), another posture over the bin is a
+    straight move away; the motion service tries it when the first has no path."""
+    pack = Path(__file__).parent / "data" / "large_cover_carry.yaml"
+    r = run_episode(RunOptions(cell="ur10_x1", pack=str(pack), perception="oracle", seed=0, time_limit_s=400.0))
+    assert r["stall"] is None
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 23 and r["collisions"] == 0

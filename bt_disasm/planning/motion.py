@@ -187,6 +187,27 @@ class MotionService:
             raise BlockedError(f"{robot}: every IK solution is blocked by another robot ({len(cands)} candidates; {', '.join(sorted(fewest))} in the way)", fewest)
         raise MotionError(f"{robot}: no collision-free IK solution ({len(cands)} candidates)")
 
+    def plan_to_any(self, robot: str, goal_q: np.ndarray, poses: list[np.ndarray], label: str, planner: str | None = None) -> tuple[np.ndarray, Trajectory]:
+        """A plan to ``goal_q`` (as ``plan_to``); when there is none, to another collision-free IK solution over
+        ``poses`` that a straight joint move reaches. Why: the nearest IK solution may only be reached round the
+        cell's fixtures, which a large held object (a cover) can leave no room for, while another posture over
+        the same point is a straight move away. The alternatives are looked for only after a failure."""
+        try:
+            return goal_q, self.plan_to(robot, goal_q, label, planner)
+        except BlockedError:
+            raise
+        except MotionError as first_error:
+            others = self.others_rest(robot)
+            for q, _ in self._ik_candidates(robot, poses, self.start_q(robot)):
+                if np.allclose(q, goal_q) or not self.scene.state_valid(robot, q, others, frozenset(), self.opts.robot_margin):
+                    continue
+                if self.direct_duration(robot, q) is not None:
+                    try:
+                        return q, self.plan_to(robot, q, label, planner)
+                    except MotionError:
+                        continue
+            raise first_error
+
     def _only_robots_in_way(self, robot: str, q, others: dict, ignore: frozenset[int], check_held: bool = True) -> bool:
         """Is ``q`` (found invalid) clear of the cell, so that only other robots block it? Then it is worth
         waiting for them (BlockedError), not giving the goal up (MotionError)."""
