@@ -277,8 +277,13 @@ class World:
                 continue
             v, w = p.getBaseVelocity(o.body, physicsClientId=self.client)
             o.still_steps = o.still_steps + 1 if max(map(abs, v + w)) < 0.01 else 0
+            if o.still_steps and self._on_a_robot(o.body):
+                o.still_steps = 0  # resting on an arm (a cable left on the cup at release): it falls once the arm moves
             if o.still_steps >= int(0.25 * self.cell.physics_hz):
                 self.freeze(name)
+
+    def _on_a_robot(self, body: int) -> bool:
+        return any(c[2] in self.body_to_robot for c in p.getContactPoints(bodyA=body, physicsClientId=self.client))
 
     def _carry(self) -> None:
         for robot, (name, _) in self.attached.items():

@@ -61,3 +61,24 @@ def test_attach_needs_contact_then_carries_and_releases(world):
     for _ in range(60):
         w.step(1 / 30)
     assert w.object_pose("Battery_Top")[0][2] < lifted[2] - 0.05  # it fell back onto the tray
+
+
+def test_an_object_resting_on_an_arm_is_not_frozen_in_place(world):
+    """Objects that come to rest are frozen (made static) to keep the physics cheap, but not one that rests
+    on an arm: a cable left on the cup at release used to freeze in mid-air once the arm had moved on."""
+    import pybullet as p
+
+    w = world
+    r = w.robots["ur10_1"]
+    lo, hi = p.getAABB(r.body, -1, physicsClientId=w.client)  # the base
+    on_arm = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2] + 0.01]
+    on_table = [on_arm[0], on_arm[1] - 0.25, 0.02]  # beside the base, clear of the tray and the bins
+    for name, xyz in (("Screw_1", on_arm), ("Screw_2", on_table)):
+        w.wake(name)
+        body = w.objects[name].body
+        p.resetBasePositionAndOrientation(body, xyz, [0, 0, 0, 1], physicsClientId=w.client)
+    for _ in range(90):  # 3 s
+        w.step(1 / 30)
+    assert w.objects["Screw_2"].dynamic is False  # at rest on the table: frozen
+    assert w.objects["Screw_1"].dynamic is True
+    assert w.object_pose("Screw_1")[0][2] > hi[2] - 0.01  # it rests on the base, not sunk through it
