@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from .base import DisasmBehaviour
 from .drop import Drop
+from .faults import GraspSealFailed, RobotDown
 from .perceive import Perceive
 from .plan_move import PlanMove
 from .rank_targets import AwaitLook, RankTargets, TargetKnown
@@ -17,7 +18,7 @@ from .vacuum_grasp import VacuumGrasp
 
 BEHAVIOURS = (
     Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown, AwaitLook, ClearOfPack,
-    YieldRequested, AwaitRelease,
+    YieldRequested, AwaitRelease, RobotDown, GraspSealFailed,
 )
 
 

@@ -144,6 +144,8 @@ class PlanMove(DisasmBehaviour):
 
     def update(self) -> py_trees.common.Status:
         goal = self.get_input("goal")
+        if goal == "drop" and self.sv.grippers[self.robot].held is None:
+            return self.fail("nothing held to put away (the object slipped off the cup)")
         if not self._planned and self._error is None and goal != "park" and self.asked_to_yield() and self.sv.grippers[self.robot].held is None:
             return self.fail("yielding: the coordinator asks this robot to get out of the way")
         if not self._planned and self._error is None and self.now >= self._retry_at:

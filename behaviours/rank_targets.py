@@ -51,7 +51,7 @@ class RankTargets(DisasmBehaviour):
         policy = policy_named(self.get_input("precedence"), self.params, self._port_or_param("class_step_m", "class_step_m"))
         ranked = rank_candidates(
             self._site(self.robot),
-            [self._site(r.name) for r in sv.cell.robots if r.name != self.robot],
+            [self._site(r.name) for r in sv.cell.robots if r.name != self.robot and not (sv.faults and sv.faults.is_down(r.name))],
             model.active(),
             sv.pack.classes,
             policy,
@@ -121,7 +121,7 @@ class AwaitLook(TargetKnown):
             max(now, sv.world.robots[o.name].controller.busy_until)
             for o in sv.cell.robots
             # at home or on its way there: it looks on arrival
-            if o.name != robot and np.allclose(sv.world.robots[o.name].controller.final_q, o.home_q, atol=1e-6)
+            if o.name != robot and not (sv.faults and sv.faults.is_down(o.name)) and np.allclose(sv.world.robots[o.name].controller.final_q, o.home_q, atol=1e-6)
         ]
         if not looks:
             return

@@ -7,6 +7,8 @@ from __future__ import annotations
 import py_trees
 from py_trees.ports import PortInformation
 
+from bt_disasm.faults.runtime import live_robot_can_take
+
 from .base import ROBOT_PORT, DisasmBehaviour
 
 FROM_CELL = -1.0
@@ -59,7 +61,11 @@ class WorkRemains(DisasmBehaviour):
 
     def update(self) -> py_trees.common.Status:
         sv = self.sv
-        if self.objects.unfinished():
+        unfinished = self.objects.unfinished()
+        if unfinished and sv.faults is not None and sv.faults.down:
+            # what only robots that are down could take is no work for anyone
+            unfinished = [t for t in unfinished if live_robot_can_take(sv, t, self.params.reach_fraction)]
+        if unfinished or self.objects.missing:  # missing: fell off a gripper, not found again yet
             return py_trees.common.Status.SUCCESS
         now = sv.world.time
         if any(r.controller.busy_until > now for n, r in sv.world.robots.items() if n != self.robot):

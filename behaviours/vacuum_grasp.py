@@ -38,7 +38,9 @@ class VacuumGrasp(DisasmBehaviour):
         self._error = None
         self._pending = None
         self._retry_at = self.now
+        self._keep_corridor = False
         sv, robot = self.sv, self.robot
+        sv.grippers[robot].seal_failed = False  # GraspSealFailed tells of this attempt only
         self._track = self.objects.tracks.get(self.get_input("target"))
         if self._track is None:
             self._error = "unknown target"
@@ -52,7 +54,8 @@ class VacuumGrasp(DisasmBehaviour):
         self._start(lambda: sv.motion.cartesian(robot, [goal], self._ignore, "approach"), "approach")
 
     def terminate(self, new_status: py_trees.common.Status) -> None:
-        if self.services is not None:  # the pick corridor claimed with the pregrasp is done with
+        # the pick corridor claimed with the pregrasp is done with (unless a regrasp follows: the vacuum failed)
+        if self.services is not None and not getattr(self, "_keep_corridor", False):
             self.sv.motion.scene.release(self.robot)
 
     def _start(self, make, label: str, optional: bool = False) -> None:
@@ -120,7 +123,15 @@ class VacuumGrasp(DisasmBehaviour):
         sv, robot = self.sv, self.robot
         gripper = sv.grippers[robot]
         touched = gripper.sense()
-        if touched is None or not gripper.attach(touched):
+        if touched is not None and not gripper.attach(touched) and gripper.seal_failed:
+            # the cup felt the object but the vacuum did not seal (an injected fault): the track is right, so
+            # the claim and the pick corridor stay for a regrasp from above (GraspSealFailed in the tree)
+            self._reason = "the vacuum did not seal"
+            self._keep_corridor = True
+            self._phase = "retreat"
+            self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
+            return
+        if touched is None or gripper.held != touched:
             # back out the way it came: left hovering in the pack, every later plan would start in
             # collision with the perceived target
             self._reason = "no contact at the suction cup"

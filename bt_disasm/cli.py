@@ -64,6 +64,7 @@ def _run(args: argparse.Namespace) -> int:
         acceleration_scaling=args.acceleration_scaling,
         time_limit_s=args.time_limit,
         stall_s=args.stall_after,
+        faults=args.faults,
         rrd=None if args.no_rrd else Path(args.rrd),
         gui=args.gui,
     )
@@ -168,6 +169,9 @@ def build_parser() -> argparse.ArgumentParser:
                           "(default port 1667; it also takes PORT+1); watch it with Groot2 or btview")
     run.add_argument("--realtime", nargs="?", const=1.0, type=float, default=None, metavar="FACTOR",
                      help="pace simulated time to wall time, FACTOR times as fast (default 1) so a person can watch")
+    run.add_argument("--faults", default=None, metavar="SPEC",
+                     help="inject faults, seeded by --seed: grasp=P,slip=P,detect=P,noise=MM,robot_down=NAME@T (or NAME@A-B: "
+                          "a time drawn in [A, B]); on top of the cell's faults: block; 'none': no faults (docs/trees.md)")
     run.add_argument("--quiet", action="store_true")
     run.add_argument("--show-tree", action="store_true", help="after the run, print the tree with each node's final status and tick count")
     run.add_argument("--set", action="append", metavar="NAME=VALUE", help="tree parameter (a main-tree _ports entry, or Tree.name)")

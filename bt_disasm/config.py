@@ -14,6 +14,7 @@ from typing import Any
 import yaml
 
 from .coordination.params import CoordinationParams
+from .faults.spec import FaultSpec
 from .resources import resolve_named
 
 # The paper's class priority (section 3.2.2): cover, screws, cables, plates, modules, leaf cells.
@@ -82,6 +83,7 @@ class CellConfig:
     lift_height_m: float = 0.12
     drop_clearance_m: float = 0.10  # tool height above the bin walls at release
     coordination: CoordinationParams = field(default_factory=CoordinationParams)  # the cell's `coordination:` block
+    faults: FaultSpec = field(default_factory=FaultSpec)  # the cell's `faults:` block (none by default)
 
     def robot(self, name: str) -> RobotConfig:
         for r in self.robots:
@@ -288,6 +290,10 @@ def load_cell(value: str | Path) -> CellConfig:
         coordination = CoordinationParams.from_mapping(r.get("coordination", {}, dict))
     except (TypeError, ValueError) as e:
         r.fail(str(e))
+    try:
+        faults = FaultSpec.from_mapping(r.get("faults", {}, dict))
+    except ValueError as e:
+        r.fail(str(e))
     return CellConfig(
         name=r.get("name", path.stem, str),
         path=path,
@@ -307,6 +313,7 @@ def load_cell(value: str | Path) -> CellConfig:
         lift_height_m=float(r.get("lift_height_m", 0.12, num)),
         drop_clearance_m=float(r.get("drop_clearance_m", 0.10, num)),
         coordination=coordination,
+        faults=faults,
     )
 
 

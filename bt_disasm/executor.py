@@ -50,6 +50,7 @@ class RunOptions:
     plugins: tuple[str, ...] = ()  # extra behaviour modules (--plugin)
     include_paths: tuple[str, ...] = ()
     stall_s: float | None = None  # the no-progress watchdog (None: the cell's coordination.stall_s)
+    faults: str | None = None  # --faults text, on top of the cell's faults: block (None: the cell's; "none": no faults)
 
 
 @dataclass
@@ -86,6 +87,9 @@ class Episode:
         from .sim.gripper import VacuumGripper
         from .sim.world import World
 
+        from .faults.runtime import build_faults
+
+        injector = build_faults(self.cell, opts.faults, opts.seed)  # a bad --faults fails before the world is built
         self.world = World(self.cell, self.pack, gui=opts.gui)
         w = self.world
         oz, sz = self.pack.origin[2], self.pack.tray.outer[2]
@@ -134,6 +138,11 @@ class Episode:
             coordinator=coordinator,
         )
         motion.on_commit = coordinator.committed
+        self.faults = None
+        if injector is not None:
+            from .faults.runtime import FaultRuntime
+
+            self.faults = FaultRuntime.attach(self.services, injector, 1.0 / self.cell.tick_hz)
         bb = py_trees.blackboard.Client(name="executor")
         bb.register_key("/objects", access=py_trees.common.Access.WRITE)
         bb.set("/objects", model)  # the shared object list, as the paper's planner shares its ModelState list
@@ -163,6 +172,8 @@ class Episode:
         self.stall: dict | None = None
         coordinator = self.services.coordinator
         while True:
+            if self.faults is not None:
+                self.faults.before_tick()
             self.tree.tick()
             status = self.tree.root.status
             removed = sum(o.removed for o in w.objects.values())  # only Drop (in the tick) changes it
@@ -322,7 +333,16 @@ class Episode:
             "planning": sv.motion.stats.summary(),
             "wall_time_s": _r(self.wall_time_s, 2),
             "events": [(_r(t), lvl, txt) for t, lvl, txt in sv.events[:200]],
+            "faults": self._faults_report(objects),
         }
+
+    def _faults_report(self, objects: list[dict]) -> dict:
+        from .faults.runtime import faults_block
+
+        if self.faults is None:
+            return faults_block(None)
+        right = {o["name"]: o["in_correct_bin"] for o in objects}
+        return self.faults.report(lambda name: right.get(name, False))
 
     def close(self) -> None:
         self.services.motion.scene.close()

@@ -17,6 +17,7 @@ from .reservations import Reservations
 from .worldmodel import WorldModel
 
 if TYPE_CHECKING:
+    from .faults import FaultInjector
     from .planning.motion import MotionService
 
 
@@ -36,6 +37,7 @@ class Services:
     removals: RemovalLog = field(default_factory=RemovalLog)
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (time, level, text)
     last_frames: dict[str, Any] = field(default_factory=dict)  # robot -> (image, detections)
+    faults: "FaultInjector | None" = None  # injected faults (None: a run without any)
 
     @property
     def params(self) -> CoordinationParams:

@@ -91,6 +91,9 @@ class WorldModel:
         self.ws_min = np.asarray(workspace_min, dtype=float)
         self.ws_max = np.asarray(workspace_max, dtype=float)
         self.version = 0  # bumps on every change, so behaviours can tell when to look again
+        # track id -> (class, x-y where it fell): objects that fell off a gripper (an injected fault) and no
+        # look has found again; work remains while any is missing
+        self.missing: dict[int, tuple[str, np.ndarray]] = {}
 
     # ---------------------------------------------------------------- queries
     def active(self) -> list[Track]:
@@ -137,6 +140,8 @@ class WorldModel:
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
+                if self.missing:
+                    self._found_again(tr)
             else:
                 quality, mine = _view_quality(d), _view_quality(tr)
                 if tr.state == TrackState.DETECTED and quality >= mine:
@@ -164,6 +169,13 @@ class WorldModel:
                         tr.state = TrackState.LOST
         self.version += 1
         return touched
+
+    def _found_again(self, tr: Track, radius_m: float = 0.15) -> None:
+        """A new track of a missing object's class near where it fell: that object is found again."""
+        near = [(float(np.linalg.norm(xy - tr.grasp_point[:2])), k) for k, (cls, xy) in self.missing.items() if cls == tr.object_class]
+        near = [x for x in near if x[0] <= radius_m]
+        if near:
+            del self.missing[min(near)[1]]
 
     def _associate(self, d: Detection) -> Track | None:
         best, best_score = None, 0.0

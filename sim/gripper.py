@@ -21,6 +21,8 @@ class VacuumGripper:
         r = world.robots[robot]
         self._body = r.body
         self._cup = r.links["tool_body"]
+        self.faults = None  # a bt_disasm.faults.FaultInjector, asked on every grasp (None: no faults)
+        self.seal_failed = False  # the last attach felt the object but the vacuum did not seal (a fault)
 
     @property
     def held(self) -> str | None:
@@ -43,7 +45,11 @@ class VacuumGripper:
     def attach(self, name: str) -> bool:
         """Attach ``name`` if the cup senses it. The object's current pose relative to the tool is kept."""
         w = self.world
+        self.seal_failed = False
         if self.held is not None or self.sense() != name or w.is_fastened(name):
+            return False
+        if self.faults is not None and self.faults.grasp_fails(self.robot, name, w.time):
+            self.seal_failed = True
             return False
         w.wake(name)
         tool_pos, tool_q = w.link_pose(self.robot, "tool_link")
@@ -66,6 +72,8 @@ class VacuumGripper:
         p.changeConstraint(cid, maxForce=2000, physicsClientId=w.client)
         w.attached[self.robot] = (name, cid)
         w.carry_rel[self.robot] = (rel_pos, rel_R)
+        if self.faults is not None:
+            self.faults.grasped(self.robot, name, w.time)
         return True
 
     def release(self) -> str | None:

@@ -39,6 +39,7 @@ class Coordinator:
     refreshed: dict[str, float] = field(default_factory=dict)  # waiter -> when its wait was last reported
     rest_since: dict[str, float] = field(default_factory=dict)  # robot -> since when it has stood still
     history: list[tuple[float, str]] = field(default_factory=list)  # (time, what was decided), for the log
+    down: set[str] = field(default_factory=set)  # robots stopped for good (an injected fault): they cannot yield
 
     def __post_init__(self) -> None:
         if self.watchdog is None:
@@ -80,6 +81,14 @@ class Coordinator:
     def released(self, robot: str) -> bool:
         return robot not in self.orders
 
+    def robot_down(self, robot: str, now: float) -> None:
+        """``robot`` stopped for good: it waits on nobody, is never told to yield, and yields no more."""
+        self.down.add(robot)
+        self.graph.clear(robot)
+        self.refreshed.pop(robot, None)
+        if self.orders.pop(robot, None) is not None:
+            self.history.append((now, f"{robot} is down: its yield order ends"))
+
     # ------------------------------------------------------------ once a tick
     def update(self, now: float, at_rest: set[str], hands_free: set[str], removed: int) -> list[str]:
         """Drop waits nobody re-reported, end yield orders whose reason is gone, give a new one if the graph
@@ -107,7 +116,7 @@ class Coordinator:
             if o.parked_at is not None and (done or moved_on) or now - o.since > p.park_hold_max_s:
                 del self.orders[robot]
                 said.append(f"{robot} may come back ({b} {'has its object' if done else 'no longer waits on it'})")
-        free = {r for r in hands_free if r not in self.orders}
+        free = {r for r in hands_free if r not in self.orders and r not in self.down}
         decided = self.graph.resolve(now, p.yield_after_s, settled, free, list(self.robots), set(self.orders))
         if decided is not None:
             yielder, beneficiary, reason = decided

@@ -62,6 +62,7 @@ class EpisodeRecorder:
         self.object_names = tuple(w.objects)
         self._statuses: dict[str, str] = {}
         self._n_events = 0
+        self._n_faults = 0
         self._n_res = 0
         self._n_paths = 0
         self._n_decisions = 0
@@ -143,6 +144,10 @@ class EpisodeRecorder:
         for tt, txt in sv.reservations.events[self._n_res :]:
             rec.log_event(tick, t, txt, "INFO", entity="log/reservations")
         self._n_res = len(sv.reservations.events)
+        if sv.faults is not None:  # every injected fault, on its own log
+            for f in sv.faults.injected[self._n_faults :]:
+                rec.log_event(tick, t, str(f), "WARN", entity="log/faults")
+            self._n_faults = len(sv.faults.injected)
         if tick % 30 == 0:  # the executed tool path grows along the timeline
             for robot, pts in getattr(ep, "executed", {}).items():
                 if len(pts) > 1:

@@ -1,0 +1,266 @@
+"""The simulator's side of fault injection: where the world asks the injector and what a fault does to it.
+
+- ``FaultyPerception`` wraps the perception model: per object and look a detection may be missed, and every
+  grasp point gets a horizontal error.
+- ``FaultRuntime.before_tick`` (called by the executor before each tick) lets a held object slip off the cup on
+  its way out of the pack (it falls where it is, and the world model marks it lost until a look finds it
+  again), and stops a robot for good at its time (its arm holds where it is, what it held drops, its claims,
+  zones and pick corridor are given back, and the coordinator never asks it to yield again).
+- ``FaultRuntime.report`` fills in each fault's outcome from ground truth at the end.
+
+Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from bt_disasm.config import SHOULDER_Z_M, UR10_REACH_M, CellConfig, PackConfig, reach_report
+from bt_disasm.worldmodel import Track, TrackState
+
+from .injector import FaultInjector
+
+if TYPE_CHECKING:
+    from bt_disasm.services import Services
+
+SLIP_GAP_M = 0.004  # a slipping object leaves the cup this far below it (it does not start in contact)
+TRAY_INSET_M = 0.03  # a slip happens over the tray, at least this far inside its outer edge
+
+
+class FaultyPerception:
+    """Detections of the wrapped perception with dropouts and pose noise; everything else passes through."""
+
+    def __init__(self, inner: Any, injector: FaultInjector, world: Any, ws_min: np.ndarray, ws_max: np.ndarray):
+        self.inner, self.injector, self.world = inner, injector, world
+        self.ws_min, self.ws_max = ws_min, ws_max
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.inner, name)
+
+    def detect(self, image) -> list:
+        inj = self.injector
+        out = []
+        for d in self.inner.detect(image):
+            g = d.grasp_point
+            if np.any(g < self.ws_min) or np.any(g > self.ws_max):
+                out.append(d)  # in a bin or in the air: the world model ignores it anyway
+                continue
+            if inj.drops_detection():
+                inj.record("detect", self.world.time, image.robot, self._object_at(g), f"missed by {image.robot}'s look")
+                continue
+            if inj.spec.noise_mm:
+                e = inj.noise_xy_m()
+                d.grasp_point = d.grasp_point + np.array([e[0], e[1], 0.0])
+                cx, cy, sx, sy, yaw = d.footprint
+                d.footprint = (cx + float(e[0]), cy + float(e[1]), sx, sy, yaw)
+            out.append(d)
+        return out
+
+    def _object_at(self, point: np.ndarray) -> str | None:
+        """The object a detection belongs to (ground truth, for the fault log only)."""
+        best, best_d = None, 0.1
+        for name, o in self.world.objects.items():
+            if o.removed:
+                continue
+            d = float(np.linalg.norm(self.world.object_pose(name)[0][:2] - point[:2]))
+            if d < best_d:
+                best, best_d = name, d
+        return best
+
+
+class FaultRuntime:
+    """Applies slips and robot-downs to the world once a tick, and writes the report's ``faults`` block."""
+
+    def __init__(self, services: Services, injector: FaultInjector, dt: float):
+        self.sv, self.injector, self.dt = services, injector, dt
+
+    @classmethod
+    def attach(cls, services: Services, injector: FaultInjector, dt: float) -> FaultRuntime:
+        """Wire ``injector`` into a run's services: the grippers and the perception ask it from now on."""
+        services.faults = injector
+        for g in services.grippers.values():
+            g.faults = injector
+        m = services.model
+        services.perception = FaultyPerception(services.perception, injector, services.world, m.ws_min, m.ws_max)
+        return cls(services, injector, dt)
+
+    # ------------------------------------------------------------------ every tick
+    def before_tick(self) -> None:
+        sv, inj = self.sv, self.injector
+        now = sv.world.time
+        for robot in inj.due_down(now):
+            self._robot_down(robot, now)
+        for robot, s in list(inj.pending_slips.items()):
+            if sv.grippers[robot].held != s.object:
+                inj.pending_slips.pop(robot)  # dropped in its bin (or lost otherwise) before it could slip
+                continue
+            if self._slips_now(robot, s.object, now >= s.not_before):
+                f = inj.slipped(robot, now, "over the tray")
+                self._drop_held(robot, now)
+                sv.log("WARN", str(f))
+
+    def _slips_now(self, robot: str, obj: str, due: bool) -> bool:
+        """Over the tray and clear of the pack, and due or about to leave the tray (the last chance to fall
+        where a camera can find it again)."""
+        sv = self.sv
+        pos, _ = sv.world.object_pose(obj)
+        spec = sv.world.objects[obj].spec
+        bottom = pos[2] - max(spec.size) / 2
+        if not sv.pack.over_tray(pos[0], pos[1], -TRAY_INSET_M) or bottom < sv.pack.tray_top_z + 0.01:
+            return False
+        if not self._floor_below(obj, bottom):
+            return False
+        # the cup must not come down after the falling object in the next few ticks (it would push it)
+        ts = sv.world.time + self.dt * np.arange(0, 8)
+        kin = sv.motion.scene.arms[robot].kin
+        tool = np.array([kin.tool_pose(q)[:3, 3] for q in sv.world.robots[robot].controller.q_many(ts)])
+        if np.any(tool[1:, 2] < tool[0, 2] - 0.002):
+            return False
+        if due:
+            return True
+        x, y = tool[2, :2]
+        return not sv.pack.over_tray(x, y, -TRAY_INSET_M)
+
+    def _floor_below(self, obj: str, bottom: float) -> bool:
+        """Nothing but the tray's floor under the held object's footprint: it would land flat, where a look can
+        find it and a cup take it again (this fault model's rule; landing at a tilt on the pack is another fault)."""
+        from bt_disasm.sim._pybullet import p
+
+        w = self.sv.world
+        o = w.objects[obj]
+        pos, orn = w.object_pose(obj)
+        R = np.array(p.getMatrixFromQuaternion(orn.tolist())).reshape(3, 3)
+        fx, fy = o.spec.footprint
+        floor_z = self.sv.pack.origin[2] + self.sv.pack.tray.floor
+        starts, ends = [], []
+        grid = np.linspace(-0.6, 0.6, 7)  # the footprint grown by a fifth, every ~2-3 cm of a leaf cell
+        for sx in grid:
+            for sy in grid:
+                xy = pos[:2] + (R[:2, :2] @ np.array([sx * fx, sy * fy]))
+                starts.append([xy[0], xy[1], bottom - 0.002])
+                ends.append([xy[0], xy[1], floor_z - 0.01])
+        for hit in p.rayTestBatch(starts, ends, physicsClientId=w.client):
+            body, z = hit[0], hit[3][2]
+            if body != w.static_body or z > floor_z + 0.002:
+                return False
+        return True
+
+    def _drop_held(self, robot: str, now: float) -> str | None:
+        """What ``robot`` holds falls from where it is; its track is lost until a look finds it again."""
+        sv = self.sv
+        name = sv.grippers[robot].release()
+        if name is None:
+            return None
+        from bt_disasm.sim._pybullet import p
+
+        body = sv.world.objects[name].body
+        pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=sv.world.client)
+        p.resetBasePositionAndOrientation(body, [pos[0], pos[1], pos[2] - SLIP_GAP_M], orn, physicsClientId=sv.world.client)
+        sv.motion.scene.detach(robot)
+        for tr in sv.model.tracks.values():
+            if tr.state == TrackState.GRASPED and tr.owner == robot:
+                sv.model.set_state(tr.id, TrackState.LOST, None)
+                sv.model.missing[tr.id] = (tr.object_class, np.array(pos[:2], dtype=float))
+        return name
+
+    def _robot_down(self, robot: str, now: float) -> None:
+        sv = self.sv
+        r = sv.world.robots[robot]
+        r.controller.truncate(now, r.q)
+        dropped = self._drop_held(robot, now)
+        sv.reservations.release_claims(robot, now)
+        sv.reservations.release_zones(robot, now, at_home=True)
+        sv.motion.scene.release(robot)
+        sv.removals.aborted(robot)
+        sv.coordinator.robot_down(robot, now)
+        sv.motion.down.add(robot)
+        self.injector.pending_slips.pop(robot, None)
+        f = self.injector.record("robot_down", now, robot, None, f"stopped for good at t={now:.1f} s" + (f", dropping {dropped}" if dropped else ""))
+        sv.log("ERROR", str(f))
+
+    # ------------------------------------------------------------------ the end of the run
+    def report(self, in_right_bin) -> dict:
+        """The report's ``faults`` block; ``in_right_bin(name) -> bool`` is ground truth at the end."""
+        inj, sv = self.injector, self.sv
+        left = only_down_can_take(sv.cell, sv.pack, set(inj.down))
+        for f in inj.injected:
+            if f.kind == "robot_down":
+                live_work = [o.name for o in sv.pack.objects if o.name not in left]
+                missed = [n for n in live_work if not in_right_bin(n)]
+                f.outcome = "recovered" if not missed else "not recovered"
+                extra = []
+                if left:
+                    extra.append(f"only {', '.join(sorted(inj.down))} could take {', '.join(left)}")
+                if missed:
+                    extra.append(f"the others did not finish {', '.join(missed)}")
+                if extra:
+                    f.detail = f.detail.split("; ")[0] + "; " + "; ".join(extra)
+            else:
+                f.outcome = "recovered" if f.object is not None and in_right_bin(f.object) else "not recovered"
+        return faults_block(inj, left)
+
+
+def faults_block(injector: FaultInjector | None, left: list[str] | None = None) -> dict:
+    """The report's ``faults`` entry (the same keys with no faults injected)."""
+    if injector is None:
+        return {"spec": None, "injected": [], "summary": {}, "robots_down": {}, "only_down_robots_can_take": [], "noisy_detections": 0}
+    return {
+        "spec": injector.spec.describe(),
+        "seed": injector.spec.seed if injector.spec.seed is not None else injector.seed,
+        "injected": [f.to_dict() for f in injector.injected],
+        "summary": injector.summary(),
+        "robots_down": {r: round(t, 3) for r, t in injector.down.items()},
+        "only_down_robots_can_take": list(left or []),
+        "noisy_detections": injector.noisy_detections,
+    }
+
+
+def only_down_can_take(cell: CellConfig, pack: PackConfig, down: set[str], fraction: float = 0.85) -> list[str]:
+    """Objects of the pack that no robot still up can reach with a bin for their class (but a downed one could)."""
+    if not down:
+        return []
+    reach = reach_report(cell, pack, fraction)
+    out = []
+    for o in pack.objects:
+        takers = [r for r in reach[o.name] if cell.has_bin(r, o.object_class)]
+        if takers and all(r in down for r in takers):
+            out.append(o.name)
+    return out
+
+
+def live_robot_can_take(sv: Services, track: Track, reach_fraction: float) -> bool:
+    """Can some robot that is not down reach ``track`` and put it in a bin of its own?"""
+    inj = sv.faults
+    for rc in sv.cell.robots:
+        if inj is not None and inj.is_down(rc.name):
+            continue
+        if not sv.cell.has_bin(rc.name, track.object_class):
+            continue
+        x, y, z = rc.base_xyz
+        if np.linalg.norm(track.grasp_point - np.array([x, y, z + SHOULDER_Z_M])) <= reach_fraction * UR10_REACH_M:
+            return True
+    return False
+
+
+def build_faults(cell: CellConfig, override_text: str | None, seed: int) -> FaultInjector | None:
+    """The injector for a run (the cell's ``faults:`` with ``--faults`` on top), or None when nothing is to be
+    injected; a spec naming a robot the cell lacks is a ConfigError (exit 2)."""
+    from bt_disasm.config import ConfigError
+
+    from .spec import FaultSpecError, merged
+
+    try:
+        spec = merged(cell.faults, override_text)
+    except FaultSpecError as e:
+        raise ConfigError(str(e)) from None
+    names = [r.name for r in cell.robots]
+    for d in spec.robot_down:
+        if d.robot not in names:
+            import difflib
+
+            near = difflib.get_close_matches(d.robot, names, 1)
+            hint = f" (did you mean '{near[0]}'?)" if near else ""
+            raise ConfigError(f"faults: robot_down names '{d.robot}', which is not in cell {cell.name}{hint}; robots: {', '.join(names)}")
+    return FaultInjector(spec, seed) if spec.active else None
