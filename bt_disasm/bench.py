@@ -28,6 +28,7 @@ class Config:
     label: str
     tree: str
     cell: str
+    faults: str | None = None  # --faults text (bt-disasm soak); None: none
 
 
 CONFIGS = (
@@ -48,9 +49,11 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
     t0 = time.perf_counter()
     r = run_episode(
         RunOptions(
-            tree=cfg.tree, cell=cfg.cell, pack=pack, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0
+            tree=cfg.tree, cell=cfg.cell, pack=pack, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0,
+            faults=cfg.faults,
         )
     )
+    faults = r.get("faults") or {}
     idle = [v["idle_fraction"] for v in r["robots"].values()]
     return {
         **asdict(cfg),
@@ -72,6 +75,8 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "status": r["status"],
         "stall": (r.get("stall") or {}).get("message"),
         "yields": len(r.get("yields", [])) // 2,
+        "fault_summary": faults.get("summary") or {},
+        "robots_down": faults.get("robots_down") or {},
         "wall_s": time.perf_counter() - t0,
     }
 
@@ -85,11 +90,14 @@ def run_bench(
     console: Console | None = None,
     perception: str | None = None,
     packs: list[str] = (DEFAULT_PACK,),
+    tasks: list[tuple] | None = None,
 ) -> list[dict]:
+    """Every (config, seed, speed, pack) of the product, or the given ``tasks`` of that form, in a pool."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     console = console or Console(stderr=True)
-    tasks = [(c, s, v, pk) for v in speeds for pk in packs for c in configs for s in seeds]
+    if tasks is None:
+        tasks = [(c, s, v, pk) for v in speeds for pk in packs for c in configs for s in seeds]
     results: list[dict] = []
     columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(), TextColumn("{task.fields[last]}"))
     with Progress(*columns, console=console) as progress, ProcessPoolExecutor(jobs, mp_context=get_context("spawn"), max_tasks_per_child=1) as pool:

@@ -179,7 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("-I", "--include-path", action="append", metavar="DIR", help="search path for tree includes")
     run.set_defaults(func=_run)
     # other command groups live in their own modules; each adds its sub-commands here
-    for module in ("bt_disasm.treefile.commands", "bt_disasm.perception.commands", "bt_disasm.bench", "bt_disasm.packgen"):
+    for module in ("bt_disasm.treefile.commands", "bt_disasm.perception.commands", "bt_disasm.bench", "bt_disasm.packgen", "bt_disasm.soak"):
         try:
             mod = __import__(module, fromlist=["register"])
         except ModuleNotFoundError as e:

@@ -64,7 +64,7 @@ def test_recording_reads_back(episode):
         rb = ch.to_record_batch()
         col = [c for c in rb.schema.names if c.endswith("TextLog:text")][0]
         texts += [str(x) for x in rb.column(col).to_pylist()]
-    assert any("ur10_1/until_no_work/cycles/cycle/perceive" in t and "SUCCESS" in t for t in texts), texts[:5]
+    assert any("ur10_1/unless_down/until_no_work/cycles/cycle/perceive" in t and "SUCCESS" in t for t in texts), texts[:5]
     assert any("ur10_2" in t and "pick_and_place/drop" in t for t in texts)
     del stream
 

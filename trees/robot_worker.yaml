@@ -9,8 +9,9 @@
 # waits where it is instead of going home, unless that is over the pack (where it would block them in turn).
 # Each cycle starts by asking the coordinator whether this robot must yield (its wait-for graph found a cycle
 # of waits, or another robot blocked by this one while it rests): then it parks out of the way until released.
-# Faults (--faults; docs/trees.md, "Faults and recovery"): a robot that is down stops at once (RobotDown, first
-# in a reactive Selector, halts the work and ends this branch); a grasp whose vacuum did not seal is tried
+# Faults (--faults; docs/trees.md, "Faults and recovery"): a robot that goes down stops its work at once
+# (RobotDown, first in a reactive Selector, halts the rest), withdraws home out of the others' way if it can,
+# and its branch ends there (remove withdraw_if_possible to leave it where it stopped); a grasp whose vacuum did not seal is tried
 # again from above (twice); an object that slipped off fails the move to the bin, and the recovery branch
 # gives everything back, so the next look finds the object where it fell and someone claims it again.
 trees:
@@ -20,7 +21,15 @@ trees:
       name: unless_down
       memory: false
       children:
-        - RobotDown: {name: down, robot: "{robot}"}
+        - Sequence:
+            name: out_of_service
+            memory: true
+            children:
+              - RobotDown: {name: down, robot: "{robot}"}
+              - FailureIsSuccess:
+                  name: withdraw_if_possible
+                  child:
+                    PlanMove: {name: withdraw_home, robot: "{robot}", goal: home}
         - Inverter:
             name: until_no_work
             child:

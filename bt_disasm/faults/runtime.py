@@ -159,10 +159,13 @@ class FaultRuntime:
         pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=sv.world.client)
         p.resetBasePositionAndOrientation(body, [pos[0], pos[1], pos[2] - SLIP_GAP_M], orn, physicsClientId=sv.world.client)
         sv.motion.scene.detach(robot)
+        # where the cup was says whether it fell into the tray, where a look can find it again
+        in_tray = sv.pack.over_tray(pos[0], pos[1])
         for tr in sv.model.tracks.values():
             if tr.state == TrackState.GRASPED and tr.owner == robot:
                 sv.model.set_state(tr.id, TrackState.LOST, None)
-                sv.model.missing[tr.id] = (tr.object_class, np.array(pos[:2], dtype=float))
+                if in_tray:
+                    sv.model.missing[tr.id] = (tr.object_class, np.array(pos[:2], dtype=float))
         return name
 
     def _robot_down(self, robot: str, now: float) -> None:
@@ -175,9 +178,8 @@ class FaultRuntime:
         sv.motion.scene.release(robot)
         sv.removals.aborted(robot)
         sv.coordinator.robot_down(robot, now)
-        sv.motion.down.add(robot)
         self.injector.pending_slips.pop(robot, None)
-        f = self.injector.record("robot_down", now, robot, None, f"stopped for good at t={now:.1f} s" + (f", dropping {dropped}" if dropped else ""))
+        f = self.injector.record("robot_down", now, robot, None, f"out of service from t={now:.1f} s" + (f", dropping {dropped}" if dropped else ""))
         sv.log("ERROR", str(f))
 
     # ------------------------------------------------------------------ the end of the run

@@ -132,7 +132,6 @@ class MotionService:
         self.on_commit = None  # called (robot, time) after every commitment: the coordinator hears it moves again
         # failed queries by situation: (failures, sim time before which the same query fails at once)
         self._failed: dict[tuple, tuple[int, float]] = {}
-        self.down: set[str] = set()  # robots stopped for good (an injected fault): nothing is committed for them
 
     # ------------------------------------------------------------------ helpers
     def controller(self, robot: str):
@@ -312,8 +311,6 @@ class MotionService:
     # ------------------------------------------------------------------ coordination
     def commit(self, robot: str, traj: Trajectory, label: str) -> Segment:
         """Check ``traj`` in time against every other robot's commitments; commit at the earliest clear start."""
-        if robot in self.down:
-            raise MotionError(f"{robot}: {label}: the robot is down")
         ctrl = self.controller(robot)
         now = self.world.time
         t0 = max(now, ctrl.busy_until)

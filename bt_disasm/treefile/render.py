@@ -1,7 +1,7 @@
 """Seeing a built tree: a unicode outline, a graphviz graph, and (after a run) statuses and tick counts.
 
 Built on ``py_trees.display``; what is added is readability: py_trees names nodes by their full path
-(``robots.ur10_1.until_no_work.cycles...``), so every line repeats its parents. Here each node shows
+(``robots.ur10_1.unless_down.until_no_work.cycles...``), so every line repeats its parents. Here each node shows
 its own name, its type and, for PortsMixin nodes, what each port is bound to.
 """
 

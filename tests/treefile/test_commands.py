@@ -103,7 +103,7 @@ def test_show_text_has_short_names_types_and_bindings(capsys):
     assert any("perceive [Perceive robot=ur10_2]" in line for line in lines)
     assert any("target→/ur10_1/target" in line for line in lines)
     code, out, _ = run_cli(capsys, "show", "disassembly", "--full-names")
-    assert "robots.ur10_1.until_no_work.cycles" in out
+    assert "robots.ur10_1.unless_down.until_no_work.cycles" in out
 
 
 def test_show_xml_loads_in_py_trees_own_parser_and_carries_a_node_model(tmp_path, capsys):

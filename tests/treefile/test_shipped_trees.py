@@ -18,7 +18,7 @@ def test_shipped_tree_loads_with_one_worker_per_robot(path):
     root = load_tree(path, ["ur10_1", "ur10_2"], behaviours.registry())
     assert isinstance(root, py_trees.composites.Parallel)
     workers = [c.name for c in root.children]
-    assert workers == ["robots.ur10_1.until_no_work", "robots.ur10_2.until_no_work"]
+    assert workers == ["robots.ur10_1.unless_down", "robots.ur10_2.unless_down"]
     kinds = {type(n).__name__ for n in root.iterate()}
     assert {"Perceive", "RankTargets", "ReserveZone", "PlanMove", "VacuumGrasp", "Drop"} <= kinds
 
