@@ -27,6 +27,7 @@ if TYPE_CHECKING:
 
 SLIP_GAP_M = 0.004  # a slipping object leaves the cup this far below it (it does not start in contact)
 TRAY_INSET_M = 0.03  # a slip happens over the tray, at least this far inside its outer edge
+CLEAR_AROUND_M = 0.04  # ... where the floor is clear this far round the object's footprint
 
 
 class FaultyPerception:
@@ -75,6 +76,7 @@ class FaultRuntime:
 
     def __init__(self, services: Services, injector: FaultInjector, dt: float):
         self.sv, self.injector, self.dt = services, injector, dt
+        self.dropped_outside: list[str] = []  # dropped where no camera looks (by a robot going down)
 
     @classmethod
     def attach(cls, services: Services, injector: FaultInjector, dt: float) -> FaultRuntime:
@@ -98,7 +100,7 @@ class FaultRuntime:
                 continue
             if self._slips_now(robot, s.object, now >= s.not_before):
                 f = inj.slipped(robot, now, "over the tray")
-                self._drop_held(robot, now)
+                self._drop_held(robot, now, onto_floor=True)
                 sv.log("WARN", str(f))
 
     def _slips_now(self, robot: str, obj: str, due: bool) -> bool:
@@ -135,10 +137,12 @@ class FaultRuntime:
         fx, fy = o.spec.footprint
         floor_z = self.sv.pack.origin[2] + self.sv.pack.tray.floor
         starts, ends = [], []
-        grid = np.linspace(-0.6, 0.6, 7)  # the footprint grown by a fifth, every ~2-3 cm of a leaf cell
-        for sx in grid:
-            for sy in grid:
-                xy = pos[:2] + (R[:2, :2] @ np.array([sx * fx, sy * fy]))
+        # the footprint and CLEAR_AROUND_M round it, every ~2 cm: landing beside another object, a cup coming
+        # down on it could seal on the neighbour's side instead (a different fault)
+        hx, hy = fx / 2 + CLEAR_AROUND_M, fy / 2 + CLEAR_AROUND_M
+        for sx in np.linspace(-hx, hx, max(3, int(np.ceil(2 * hx / 0.02)) + 1)):
+            for sy in np.linspace(-hy, hy, max(3, int(np.ceil(2 * hy / 0.02)) + 1)):
+                xy = pos[:2] + (R[:2, :2] @ np.array([sx, sy]))
                 starts.append([xy[0], xy[1], bottom - 0.002])
                 ends.append([xy[0], xy[1], floor_z - 0.01])
         for hit in p.rayTestBatch(starts, ends, physicsClientId=w.client):
@@ -147,8 +151,10 @@ class FaultRuntime:
                 return False
         return True
 
-    def _drop_held(self, robot: str, now: float) -> str | None:
-        """What ``robot`` holds falls from where it is; its track is lost until a look finds it again."""
+    def _drop_held(self, robot: str, now: float, onto_floor: bool = False) -> str | None:
+        """What ``robot`` holds falls from where it is; its track is lost until a look finds it again.
+        ``onto_floor`` (a slip, with clear floor below): it lands at once, flat, on the tray's floor straight below
+        (a thin plate falling that far would pass through the floor in one physics step)."""
         sv = self.sv
         name = sv.grippers[robot].release()
         if name is None:
@@ -157,10 +163,16 @@ class FaultRuntime:
 
         body = sv.world.objects[name].body
         pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=sv.world.client)
-        p.resetBasePositionAndOrientation(body, [pos[0], pos[1], pos[2] - SLIP_GAP_M], orn, physicsClientId=sv.world.client)
+        z = pos[2] - SLIP_GAP_M
+        if onto_floor:
+            spec = sv.world.objects[name].spec
+            z = sv.pack.origin[2] + sv.pack.tray.floor + spec.half_height + 0.001
+        p.resetBasePositionAndOrientation(body, [pos[0], pos[1], z], orn, physicsClientId=sv.world.client)
         sv.motion.scene.detach(robot)
         # where the cup was says whether it fell into the tray, where a look can find it again
         in_tray = sv.pack.over_tray(pos[0], pos[1])
+        if not in_tray:
+            self.dropped_outside.append(name)
         for tr in sv.model.tracks.values():
             if tr.state == TrackState.GRASPED and tr.owner == robot:
                 sv.model.set_state(tr.id, TrackState.LOST, None)
@@ -186,7 +198,8 @@ class FaultRuntime:
     def report(self, in_right_bin) -> dict:
         """The report's ``faults`` block; ``in_right_bin(name) -> bool`` is ground truth at the end."""
         inj, sv = self.injector, self.sv
-        left = only_down_can_take(sv.cell, sv.pack, set(inj.down))
+        # what no robot still up could take, and was not done before its robot went down
+        left = [n for n in only_down_can_take(sv.cell, sv.pack, set(inj.down)) if not in_right_bin(n)]
         for f in inj.injected:
             if f.kind == "robot_down":
                 live_work = [o.name for o in sv.pack.objects if o.name not in left]
@@ -201,20 +214,22 @@ class FaultRuntime:
                     f.detail = f.detail.split("; ")[0] + "; " + "; ".join(extra)
             else:
                 f.outcome = "recovered" if f.object is not None and in_right_bin(f.object) else "not recovered"
-        return faults_block(inj, left)
+        return faults_block(inj, left, [n for n in self.dropped_outside if not in_right_bin(n)])
 
 
-def faults_block(injector: FaultInjector | None, left: list[str] | None = None) -> dict:
+def faults_block(injector: FaultInjector | None, left: list[str] | None = None, dropped: list[str] | None = None) -> dict:
     """The report's ``faults`` entry (the same keys with no faults injected)."""
     if injector is None:
-        return {"spec": None, "injected": [], "summary": {}, "robots_down": {}, "only_down_robots_can_take": [], "noisy_detections": 0}
+        return {"spec": None, "injected": [], "summary": {}, "robots_down": {}, "only_down_robots_can_take": [], "dropped_outside_tray": [],
+                "noisy_detections": 0}
     return {
         "spec": injector.spec.describe(),
         "seed": injector.spec.seed if injector.spec.seed is not None else injector.seed,
         "injected": [f.to_dict() for f in injector.injected],
         "summary": injector.summary(),
         "robots_down": {r: round(t, 3) for r, t in injector.down.items()},
-        "only_down_robots_can_take": list(left or []),
+        "only_down_robots_can_take": list(left or []),  # objects no robot still up can reach with a bin of its own
+        "dropped_outside_tray": list(dropped or []),  # dropped by a robot going down where no camera looks
         "noisy_detections": injector.noisy_detections,
     }
 

@@ -162,9 +162,10 @@ def _robot_down(text: str, where: str) -> RobotDown:
     name, when = name.strip(), when.strip()
     if not sep or not name or not when:
         raise FaultSpecError(f"{where}: '{text}' should be NAME@T (sim seconds) or NAME@A-B (a time drawn between A and B)")
-    lo, dash, hi = when.partition("-")
+    cut = when.find("-", 1)  # A-B (a leading minus is a negative time, refused below)
+    lo, hi = (when, None) if cut < 0 else (when[:cut], when[cut + 1 :])
     t0 = _number(lo, f"{where} time of {name}")
-    t1 = _number(hi, f"{where} latest time of {name}") if dash else None
+    t1 = _number(hi, f"{where} latest time of {name}") if hi is not None else None
     if t0 < 0 or (t1 is not None and t1 < t0):
         raise FaultSpecError(f"{where}: the time of {name} should be >= 0 (and A <= B in A-B), got '{when}'")
     return RobotDown(name, t0, t1)

@@ -1,0 +1,60 @@
+"""Faults in whole episodes (oracle perception, small generated packs): the worker tree recovers grasp failures
+and slips, a robot that goes down leaves its work to the others, and the report says what was injected, when,
+and whether it was recovered."""
+
+from bt_disasm.cli import main
+from bt_disasm.executor import RunOptions, run_episode
+from bt_disasm.faults import robots_down
+
+
+def _run(**kw) -> dict:
+    return run_episode(RunOptions(cell=kw.pop("cell", "ur10_x2"), perception="oracle", seed=0, time_limit_s=300.0, **kw))
+
+
+def test_grasp_failures_are_regrasped_and_every_object_reaches_its_bin():
+    r = _run(pack="generated:0", faults="grasp=0.5")
+    assert r["removed"] == r["in_correct_bin"] == r["total"] == 8 and r["collisions"] == 0
+    grasps = [f for f in r["faults"]["injected"] if f["kind"] == "grasp"]
+    assert len(grasps) >= 2 and all(f["outcome"] == "recovered" and f["object"] and f["t"] > 0 for f in grasps)
+    assert r["faults"]["summary"]["grasp"] == {"injected": len(grasps), "recovered": len(grasps)}
+    assert r["faults"]["spec"] == "grasp=0.5"
+    assert any("the vacuum did not seal" in text for _, _, text in r["events"])
+
+
+def test_an_object_that_slipped_off_is_found_where_it_fell_and_put_away():
+    r = _run(pack="generated:5", faults="slip=0.5")
+    slips = [f for f in r["faults"]["injected"] if f["kind"] == "slip"]
+    assert slips and all(f["outcome"] == "recovered" for f in slips)
+    assert r["removed"] == r["in_correct_bin"] == r["total"] and r["collisions"] == 0
+
+
+def test_a_robot_down_early_leaves_everything_to_the_other():
+    r = _run(pack="generated:0", faults="robot_down=ur10_2@2")
+    assert robots_down(r) == {"ur10_2"}
+    assert r["removed"] == r["in_correct_bin"] == r["total"] and r["collisions"] == 0
+    assert r["robots"]["ur10_1"]["objects"] == r["total"]
+    (down,) = r["faults"]["injected"]
+    assert down["kind"] == "robot_down" and down["outcome"] == "recovered" and 2.0 <= down["t"] < 2.1
+
+
+def test_what_only_the_downed_robot_could_take_is_named_and_the_run_ends():
+    # in the three-robot cell only ur10_2 has a bin for the cover, which covers everything else
+    r = _run(cell="ur10_x3", pack="generated:1", faults="robot_down=ur10_2@0")
+    assert r["removed"] == 0 and r["sim_time_s"] < 5.0  # nothing the others can do: no wait to the stall watchdog
+    assert r["faults"]["only_down_robots_can_take"] == ["Battery_Top"]
+    (down,) = r["faults"]["injected"]
+    assert down["outcome"] == "not recovered" and "only ur10_2 could take Battery_Top" in down["detail"]
+
+
+def test_without_faults_the_report_has_an_empty_faults_block():
+    r = _run(pack="generated:1")
+    assert r["faults"]["spec"] is None and r["faults"]["injected"] == [] and robots_down(r) == set()
+
+
+def test_bad_faults_are_refused_before_the_run(capsys, tmp_path):
+    report = tmp_path / "r.json"
+    assert main(["run", "--faults", "grsp=0.1", "--no-rrd", "--report", str(report)]) == 2
+    assert "did you mean 'grasp'" in capsys.readouterr().err
+    assert main(["run", "--faults", "robot_down=ur10_3@5", "--no-rrd", "--report", str(report)]) == 2
+    assert "'ur10_3', which is not in cell ur10_x2" in capsys.readouterr().err
+    assert not report.exists()
