@@ -68,6 +68,13 @@ def print_report(report: dict, console: Console | None = None) -> None:
     console.print(summary_table(report))
     if report.get("stall"):
         console.print(f"STALL at t={report['stall']['t']:.1f} s: {report['stall']['message']}", style="red", markup=False)
+    faults = report.get("faults") or {}
+    if faults.get("spec"):  # what was injected and what the trees recovered (bt_disasm.faults)
+        kinds = [f"{k} {v['recovered']}/{v['injected']}" for k, v in faults["summary"].items() if v["injected"]]
+        down = ", ".join(f"{r} at t={t:.1f} s" for r, t in faults["robots_down"].items())
+        console.print(f"faults {faults['spec']}: recovered/injected " + (", ".join(kinds) or "none injected") + (f"; down: {down}" if down else "")
+                      + (f"; only downed robots could take {', '.join(faults['only_down_robots_can_take'])}" if faults["only_down_robots_can_take"] else ""),
+                      markup=False, highlight=False)
     yields = [text for _, text in report.get("yields", []) if " yields to " in text]
     if yields:
         console.print(f"{len(yields)} yield(s) resolved waits: " + "; ".join(yields[:3]) + (" ..." if len(yields) > 3 else ""), markup=False)

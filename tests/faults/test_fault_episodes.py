@@ -58,3 +58,17 @@ def test_bad_faults_are_refused_before_the_run(capsys, tmp_path):
     assert main(["run", "--faults", "robot_down=ur10_3@5", "--no-rrd", "--report", str(report)]) == 2
     assert "'ur10_3', which is not in cell ur10_x2" in capsys.readouterr().err
     assert not report.exists()
+
+
+def test_the_recording_shows_every_fault(tmp_path):
+    from rerun.chunk import RrdReader
+
+    rrd = tmp_path / "r.rrd"
+    r = _run(pack="generated:1", faults="grasp=0.5", rrd=rrd)
+    texts = []
+    for ch in RrdReader(str(rrd)).stream().filter(content="/log/faults", has_timeline="sim_time"):
+        rb = ch.to_record_batch()
+        col = [c for c in rb.schema.names if c.endswith("TextLog:text")][0]
+        texts += [str(x) for x in rb.column(col).to_pylist()]
+    assert r["faults"]["injected"] and len(texts) == len(r["faults"]["injected"])
+    assert all("fault: grasp" in t for t in texts)
