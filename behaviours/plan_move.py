@@ -31,6 +31,10 @@ class PlanMove(DisasmBehaviour):
         "goal": PortInformation(data_type=str, required=True, description="pregrasp | drop | home | park"),
         "target": PortInformation(data_type=int, required=False, default_value=0, description="track id (pregrasp, drop)"),
         "planner": PortInformation(data_type=str, required=False, default_value="", description="OMPL planner; empty: the run's default"),
+        "escape": PortInformation(
+            data_type=bool, required=False, default_value=False,
+            description="if the arm starts in collision with perceived objects (stopped in the pack), lift straight up first",
+        ),
     }
     OUTPUT_PORTS = {}
 
@@ -45,6 +49,7 @@ class PlanMove(DisasmBehaviour):
         self._corridor = None
         self._replan = False  # the committed segment is an escape lift: plan the move itself after it
         self._last_plan = None  # (situation, goal_q, trajectory): a retry in the same situation reuses the plan
+        self._escaped = False
         if self.get_input("goal") == "pregrasp":
             self.sv.motion.scene.release(self.robot)
 
@@ -121,6 +126,16 @@ class PlanMove(DisasmBehaviour):
             # a lift that never happened (blocked, then given up): straight up first
             T = pick.lift_pose(sv.cell, sv.pack, motion.scene.arms[robot].kin.tool_pose(motion.start_q(robot)))
             segment = motion.commit(robot, motion.cartesian(robot, [T], frozenset(), "escape", check_held=False), "escape")
+            self._replan = True
+            return segment
+        if self.get_input("escape") and not self._escaped and not motion.scene.state_valid(
+            robot, motion.start_q(robot), motion.others_rest(robot), frozenset(), motion.opts.robot_margin
+        ):
+            # stopped in the pack (a robot gone down): straight up clear of what it may touch, then plan
+            self._escaped = True
+            T = pick.lift_pose(sv.cell, sv.pack, motion.scene.arms[robot].kin.tool_pose(motion.start_q(robot)))
+            touched = frozenset(motion.scene.track_bodies.values())
+            segment = motion.commit(robot, motion.cartesian(robot, [T], touched, "escape", check_held=False), "escape")
             self._replan = True
             return segment
         # a retry (after a conflict with the others' commitments or a detour wait) in the same situation as the

@@ -94,6 +94,12 @@ class WorldModel:
         # track id -> (class, x-y where it fell): objects that fell off a gripper (an injected fault) and no
         # look has found again; work remains while any is missing
         self.missing: dict[int, tuple[str, np.ndarray]] = {}
+        # looks in a row that should have seen a track and did not, before it is taken for gone; a detector known
+        # to miss objects (an injected detect fault) needs a longer streak (bt_disasm.faults.runtime)
+        self.misses_to_lose = 2
+        # a new track waits for a second sighting before anyone picks it (it is made stale): with a detector that
+        # misses objects, the first look may have missed what lies on it (set by bt_disasm.faults.runtime)
+        self.confirm_new = False
 
     # ---------------------------------------------------------------- queries
     def active(self) -> list[Track]:
@@ -137,6 +143,7 @@ class WorldModel:
                     partial=d.partial,
                     occluded=d.occluded,
                     cameras={d.camera},
+                    stale=self.confirm_new,
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
@@ -165,7 +172,7 @@ class WorldModel:
             for tr in list(self.tracks.values()):
                 if tr.state == TrackState.DETECTED and tr.id not in seen_ids and view_check(tr):
                     tr.misses += 1
-                    if tr.misses >= 2:
+                    if tr.misses >= self.misses_to_lose:
                         tr.state = TrackState.LOST
         self.version += 1
         return touched

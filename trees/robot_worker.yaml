@@ -29,7 +29,16 @@ trees:
               - FailureIsSuccess:
                   name: withdraw_if_possible
                   child:
-                    PlanMove: {name: withdraw_home, robot: "{robot}", goal: home}
+                    Retry:  # another robot in the way waits on it, or is made to yield to it
+                      name: retry_withdraw
+                      num_failures: 20
+                      child:
+                        Sequence:
+                          name: withdraw
+                          memory: true
+                          children:
+                            - WaitSim: {name: pause, seconds: 0.5}
+                            - PlanMove: {name: withdraw_home, robot: "{robot}", goal: home, escape: true}
         - Inverter:
             name: until_no_work
             child:

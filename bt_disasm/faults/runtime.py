@@ -4,8 +4,9 @@
   grasp point gets a horizontal error.
 - ``FaultRuntime.before_tick`` (called by the executor before each tick) lets a held object slip off the cup on
   its way out of the pack (it falls where it is, and the world model marks it lost until a look finds it
-  again), and stops a robot for good at its time (its arm holds where it is, what it held drops, its claims,
-  zones and pick corridor are given back, and the coordinator never asks it to yield again).
+  again), and takes a robot out of service at its time (it takes no new work, what it held drops, its claims,
+  zones and pick corridor are given back, the motion it committed runs to its end, and the coordinator never
+  asks it to yield again).
 - ``FaultRuntime.report`` fills in each fault's outcome from ground truth at the end.
 
 Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
@@ -13,6 +14,7 @@ Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -85,6 +87,11 @@ class FaultRuntime:
         for g in services.grippers.values():
             g.faults = injector
         m = services.model
+        if injector.spec.detect > 0:
+            # a track is dropped only after a streak of misses less likely than 1 in 1000 from the known miss rate:
+            # else a missed cover leaves what it covers looking free, and a cup comes down on the cover
+            m.confirm_new = True
+            m.misses_to_lose = max(m.misses_to_lose, min(10, math.ceil(math.log(1e-3) / math.log(injector.spec.detect)) if injector.spec.detect < 1 else 10))
         services.perception = FaultyPerception(services.perception, injector, services.world, m.ws_min, m.ws_max)
         return cls(services, injector, dt)
 
@@ -182,8 +189,9 @@ class FaultRuntime:
 
     def _robot_down(self, robot: str, now: float) -> None:
         sv = self.sv
-        r = sv.world.robots[robot]
-        r.controller.truncate(now, r.q)
+        # it takes no new work from now and its vacuum lets go, but the motion it has committed runs to its end
+        # (a stop in mid-motion would break the plans the others timed against that motion: they would drive
+        # into an arm that is no longer where it said it would be)
         dropped = self._drop_held(robot, now)
         sv.reservations.release_claims(robot, now)
         sv.reservations.release_zones(robot, now, at_home=True)
