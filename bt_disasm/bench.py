@@ -26,6 +26,7 @@ class Config:
     label: str
     tree: str
     cell: str
+    faults: str | None = None  # --faults text (bt-disasm soak); None: none
 
 
 CONFIGS = (
@@ -49,8 +50,10 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         RunOptions(
             tree=cfg.tree, cell=cfg.cell, pack=pack, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0,
             charge_compute=charge_compute,
+            faults=cfg.faults,
         )
     )
+    faults = r.get("faults") or {}
     idle = [v["idle_fraction"] for v in r["robots"].values()]
     return {
         **asdict(cfg),
@@ -80,6 +83,8 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "path_m": {n: v["path_length_m"] for n, v in r["robots"].items()},
         "activity": r.get("activity"),
         "wall_breakdown_s": r.get("wall_breakdown_s"),
+        "fault_summary": faults.get("summary") or {},
+        "robots_down": faults.get("robots_down") or {},
         "wall_s": time.perf_counter() - t0,
     }
 
@@ -109,15 +114,18 @@ def run_bench(
     address: str | None = None,
     planners: list[str | None] | None = None,
     charge_compute: tuple[bool, ...] = (False,),
+    tasks: list[tuple] | None = None,
 ) -> list[dict]:
-    """Every (speed, pack, configuration, seed, planner, charge) episode on ``engine``; results in task order."""
+    """Every (speed, pack, configuration, seed, planner, charge) episode on ``engine``, or the given ``tasks``
+    (tuples of ``_one``'s arguments: config, seed, speed, planner, perception, pack, charge); in task order."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from .engines import run_tasks
 
     console = console or Console(stderr=True)
     planners = planners or [planner]
-    tasks = [(c, s, v, pl, perception, pk, cc) for v in speeds for pk in packs for c in configs for s in seeds for pl in planners for cc in charge_compute]
+    if tasks is None:
+        tasks = [(c, s, v, pl, perception, pk, cc) for v in speeds for pk in packs for c in configs for s in seeds for pl in planners for cc in charge_compute]
     columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(), TextColumn("{task.fields[last]}"))
     with Progress(*columns, console=console) as progress:
         bar = progress.add_task("episodes", total=len(tasks), last="")

@@ -12,6 +12,8 @@ from pathlib import Path
 from typing import Any
 
 from .coordination.params import CoordinationParams
+from .faults.spec import FaultSpec
+from .resources import resolve_named
 
 # The paper's class priority (section 3.2.2): cover, screws, cables, plates, modules, leaf cells.
 DEFAULT_CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
@@ -80,6 +82,7 @@ class CellConfig:
     drop_clearance_m: float = 0.10  # tool height above the bin walls at release
     coordination: CoordinationParams = field(default_factory=CoordinationParams)  # the cell's `coordination:` block
     source: Any = field(default=None, compare=False, repr=False)  # validation.Source: where each field was written
+    faults: FaultSpec = field(default_factory=FaultSpec)  # the cell's `faults:` block (none by default)
 
     def robot(self, name: str) -> RobotConfig:
         for r in self.robots:
@@ -285,6 +288,10 @@ def cell_from_data(data: Any, path: Path) -> CellConfig:
         coordination = CoordinationParams.from_mapping(r.get("coordination", {}, dict))
     except (TypeError, ValueError) as e:
         r.fail(str(e))
+    try:
+        faults = FaultSpec.from_mapping(r.get("faults", {}, dict))
+    except ValueError as e:
+        r.fail(str(e))
     return CellConfig(
         name=r.get("name", path.stem, str),
         path=path,
@@ -304,6 +311,7 @@ def cell_from_data(data: Any, path: Path) -> CellConfig:
         lift_height_m=float(r.get("lift_height_m", 0.12, num)),
         drop_clearance_m=float(r.get("drop_clearance_m", 0.10, num)),
         coordination=coordination,
+        faults=faults,
     )
 
 

@@ -51,6 +51,7 @@ class RunOptions:
     include_paths: tuple[str, ...] = ()
     stall_s: float | None = None  # the no-progress watchdog (None: the cell's coordination.stall_s)
     charge_compute: bool = False  # measured planning and perception time delays the robot's next move (sim time)
+    faults: str | None = None  # --faults text, on top of the cell's faults: block (None: the cell's; "none": no faults)
 
 
 @dataclass
@@ -70,7 +71,7 @@ class Episode:
         self.on_tick = on_tick
         self.on_report: Callable[[dict], None] | None = None  # called with the report before the recording closes
         self.stop_reason: str | None = None  # set (e.g. by a signal handler) to end the run at the next tick
-        self.downed: set[str] = set()  # robots out of the run (none yet: faults come later)
+        self.downed: set[str] = set()  # robots taken out of the run from outside (the fault injector's are added)
         from .validation import load_run_inputs
 
         self.cell: CellConfig
@@ -94,6 +95,9 @@ class Episode:
         from .sim.gripper import VacuumGripper
         from .sim.world import World
 
+        from .faults.runtime import build_faults
+
+        injector = build_faults(self.cell, opts.faults, opts.seed)  # a bad --faults fails before the world is built
         self.world = World(self.cell, self.pack, gui=opts.gui)
         w = self.world
         oz, sz = self.pack.origin[2], self.pack.tray.outer[2]
@@ -145,6 +149,11 @@ class Episode:
         from .probe import EpisodeProbe
 
         self.probe = EpisodeProbe(self.services, self.robot_names, charge_compute=opts.charge_compute)
+        self.faults = None
+        if injector is not None:
+            from .faults.runtime import FaultRuntime
+
+            self.faults = FaultRuntime.attach(self.services, injector, 1.0 / self.cell.tick_hz)
         bb = py_trees.blackboard.Client(name="executor")
         bb.register_key("/objects", access=py_trees.common.Access.WRITE)
         bb.set("/objects", model)  # the shared object list, as the paper's planner shares its ModelState list
@@ -178,6 +187,8 @@ class Episode:
         probe.start(workers)
         while True:
             t_tick = time.perf_counter()
+            if self.faults is not None:
+                self.faults.before_tick()
             self.tree.tick()
             probe.ticked(t_tick)
             status = self.tree.root.status
@@ -333,7 +344,7 @@ class Episode:
         end = getattr(self, "end", "tree")
         held = {g.held: n for n, g in sv.grippers.items() if g.held is not None}
         reasons = object_reasons(self.cell, self.pack, objects, removed={n: o.removed for n, o in w.objects.items()},
-                                 held=held, end=end, downed=self.downed)
+                                 held=held, end=end, downed=self.downed | self._robots_down())
         for o in objects:
             o["reason"] = reasons[o["name"]]
             o["held_by"] = held.get(o["name"])
@@ -378,7 +389,19 @@ class Episode:
             "wall_time_s": _r(self.wall_time_s, 2),
             "events": [(_r(t), lvl, txt) for t, lvl, txt in events],
             "events_total": n_events,  # "events" is the last EVENTS_KEPT of them when there were more
+            "faults": self._faults_report(objects),
         }
+
+    def _robots_down(self) -> set[str]:
+        return set(self.faults.injector.down) if self.faults is not None else set()
+
+    def _faults_report(self, objects: list[dict]) -> dict:
+        from .faults.runtime import faults_block
+
+        if self.faults is None:
+            return faults_block(None)
+        right = {o["name"]: o["in_correct_bin"] for o in objects}
+        return self.faults.report(lambda name: right.get(name, False))
 
     def close(self) -> None:
         self.services.motion.scene.close()

@@ -91,6 +91,15 @@ class WorldModel:
         self.ws_min = np.asarray(workspace_min, dtype=float)
         self.ws_max = np.asarray(workspace_max, dtype=float)
         self.version = 0  # bumps on every change, so behaviours can tell when to look again
+        # track id -> (class, x-y where it fell): objects that fell off a gripper (an injected fault) and no
+        # look has found again; work remains while any is missing
+        self.missing: dict[int, tuple[str, np.ndarray]] = {}
+        # looks in a row that should have seen a track and did not, before it is taken for gone; a detector known
+        # to miss objects (an injected detect fault) needs a longer streak (bt_disasm.faults.runtime)
+        self.misses_to_lose = 2
+        # a new track waits for a second sighting before anyone picks it (it is made stale): with a detector that
+        # misses objects, the first look may have missed what lies on it (set by bt_disasm.faults.runtime)
+        self.confirm_new = False
 
     # ---------------------------------------------------------------- queries
     def active(self) -> list[Track]:
@@ -134,9 +143,12 @@ class WorldModel:
                     partial=d.partial,
                     occluded=d.occluded,
                     cameras={d.camera},
+                    stale=self.confirm_new,
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
+                if self.missing:
+                    self._found_again(tr)
             else:
                 quality, mine = _view_quality(d), _view_quality(tr)
                 if tr.state == TrackState.DETECTED and quality >= mine:
@@ -160,10 +172,17 @@ class WorldModel:
             for tr in list(self.tracks.values()):
                 if tr.state == TrackState.DETECTED and tr.id not in seen_ids and view_check(tr):
                     tr.misses += 1
-                    if tr.misses >= 2:
+                    if tr.misses >= self.misses_to_lose:
                         tr.state = TrackState.LOST
         self.version += 1
         return touched
+
+    def _found_again(self, tr: Track, radius_m: float = 0.15) -> None:
+        """A new track of a missing object's class near where it fell: that object is found again."""
+        near = [(float(np.linalg.norm(xy - tr.grasp_point[:2])), k) for k, (cls, xy) in self.missing.items() if cls == tr.object_class]
+        near = [x for x in near if x[0] <= radius_m]
+        if near:
+            del self.missing[min(near)[1]]
 
     def _associate(self, d: Detection) -> Track | None:
         best, best_score = None, 0.0

@@ -17,7 +17,7 @@ from .source import Path_, Source
 
 CELL_KEYS = ("name", "robots", "bins", "camera", "table_size", "physics_hz", "tick_hz", "velocity_scaling",
              "acceleration_scaling", "acceleration_rad_s2", "safety_distance_m", "perception", "planner",
-             "approach_height_m", "lift_height_m", "drop_clearance_m", "coordination")
+             "approach_height_m", "lift_height_m", "drop_clearance_m", "coordination", "faults")
 ROBOT_KEYS = ("name", "base_xyz", "base_yaw_deg", "home_q", "color", "park_q")
 BIN_KEYS = ("name", "class", "robot", "center", "size")
 CAMERA_KEYS = ("width", "height", "fov_v_deg", "near", "far")
@@ -239,6 +239,29 @@ def check_cell(src: Source) -> None:
         c.string(("planner",), top["planner"], available_planners())
     if "coordination" in top:
         _check_coordination(c, top["coordination"])
+    if "faults" in top:
+        _check_faults(c, top["faults"], robot_names)
+
+
+def _check_faults(c: Checker, block: Any, robot_names: list[str]) -> None:
+    """A cell's ``faults:`` block: known fault names, probabilities in [0, 1], robots the cell has."""
+    from ..faults.spec import FaultSpec, FaultSpecError
+
+    fa = c.mapping(("faults",), block, FaultSpec.KEYS)
+    if fa is None:
+        return
+    for k, v in fa.items():
+        if k not in FaultSpec.KEYS:
+            continue
+        try:
+            spec = FaultSpec.from_mapping({k: v})
+        except FaultSpecError as e:
+            c.error(("faults", k), str(e))
+            continue
+        for d in spec.robot_down:
+            if robot_names and d.robot not in robot_names:
+                c.error(("faults", k), f"robot_down names '{d.robot}', which is not a robot of this cell",
+                        did_you_mean(d.robot, robot_names) or f"robots: {', '.join(robot_names)}")
 
 
 def _check_coordination(c: Checker, block: Any) -> None:
