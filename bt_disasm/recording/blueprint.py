@@ -67,28 +67,8 @@ def make_blueprint(
         eye_controls=eye,
         line_grid=rrb.LineGrid3D(visible=True, spacing=0.25),
     )
-    tree = rrb.StateTimelineView(
-        name="Behaviour tree",
-        origin="tree",
-        defaults=[
-            rr.StateConfiguration(
-                values=list(STATUS_COLORS),
-                labels=list(STATUS_COLORS),
-                colors=np.array(list(STATUS_COLORS.values()), dtype=np.uint32),
-            )
-        ],
-    )
-    activity = rrb.StateTimelineView(
-        name="Activity",
-        origin="activity",
-        defaults=[
-            rr.StateConfiguration(
-                values=list(ACTIVITY_COLORS),
-                labels=list(ACTIVITY_COLORS),
-                colors=np.array(list(ACTIVITY_COLORS.values()), dtype=np.uint32),
-            )
-        ],
-    )
+    tree = _state_view("Behaviour tree", "tree", STATUS_COLORS)
+    activity = _state_view("Activity", "activity", ACTIVITY_COLORS)
     tree_log = rrb.TextLogView(name="Tree log", origin="log/tree")
     events = rrb.TextLogView(name="Events", origin="log", contents=["$origin/**", "- $origin/tree", "- $origin/activity"])
     activity_log = rrb.TextLogView(name="Activity log", origin="log/activity")
@@ -112,3 +92,11 @@ def make_blueprint(
         auto_views=False,
     )
 
+
+def _state_view(name: str, origin: str, colors: dict) -> rrb.StateTimelineView:
+    """A lane per entity whose state is one of ``colors``' keys, drawn in its colour."""
+    return rrb.StateTimelineView(
+        name=name,
+        origin=origin,
+        defaults=[rr.StateConfiguration(values=list(colors), labels=list(colors), colors=np.array(list(colors.values()), dtype=np.uint32))],
+    )
