@@ -37,29 +37,31 @@ def expectations(path: Path) -> list[tuple[int, str]]:
     return out
 
 
-def check_corpus_file(path: Path, errors) -> None:
+def corpus_mismatches(path: Path, errors) -> list[str]:
+    """How the errors reported for a corpus file differ from its `# expect:` comments (empty: they agree)."""
     want = expectations(path)
-    assert want, f"{path} expects nothing"
+    if not want:
+        return [f"{path} expects nothing"]
     got = [(d.line, str(d)) for d in errors if Path(d.file).resolve() == path.resolve()]
-    others = [str(d) for d in errors if Path(d.file).resolve() != path.resolve()]
-    assert not others, others
-    for line, text in want:
-        assert any(gl == line and text in g for gl, g in got), f"{path.name}:{line}: no error with {text!r}; got {got}"
-    assert len(got) == len(want), f"{path.name}: {len(got)} errors for {len(want)} expected: {got}"
-    for _, text in got:
-        assert re.match(rf"^{re.escape(str(path))}:\d+:\d+: error: ", text), text
+    out = [f"an error in another file: {d}" for d in errors if Path(d.file).resolve() != path.resolve()]
+    out += [f"{path.name}:{line}: no error with {text!r}; got {got}" for line, text in want
+            if not any(gl == line and text in g for gl, g in got)]
+    if len(got) != len(want):
+        out.append(f"{path.name}: {len(got)} errors for {len(want)} expected: {got}")
+    out += [f"not FILE:LINE:COL: error: {text}" for _, text in got if not re.match(rf"^{re.escape(str(path))}:\d+:\d+: error: ", text)]
+    return out
 
 
 @pytest.mark.parametrize("path", BAD_CELLS, ids=lambda p: p.stem)
 def test_every_broken_cell_is_refused_at_its_lines(path):
     _, _, errors = load_inputs(path, "nissan_env200")
-    check_corpus_file(path, errors)
+    assert corpus_mismatches(path, errors) == []
 
 
 @pytest.mark.parametrize("path", BAD_PACKS, ids=lambda p: p.stem)
 def test_every_broken_pack_is_refused_at_its_lines(path):
     _, _, errors = load_inputs("ur10_x2", path)
-    check_corpus_file(path, errors)
+    assert corpus_mismatches(path, errors) == []
 
 
 def test_the_corpus_covers_the_issue_cases():

@@ -55,6 +55,7 @@ def test_thresholds_on_small_held_out_set(perception, tmp_path):
 @pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"])  # every robot's home view in every shipped cell
 def test_agrees_with_oracle_on_the_real_camera(perception, cell):
     w = World(load_cell(cell), load_pack("nissan_env200"))
+    problems: list[str] = []
     try:
         robots = {r.body for r in w.robots.values()}
         perception.robot_bodies = robots
@@ -70,23 +71,30 @@ def test_agrees_with_oracle_on_the_real_camera(perception, cell):
                         p.resetBasePositionAndOrientation(o.body, [0.1 * i, 3.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
             # what the robots can pick: not a lower cell of a stack, whose side face the oracle may still pass as a
             # sliver from an oblique view (the x3/x4 cameras); the evaluation leaves those out the same way
-            _agrees_in_every_camera(w, perception, orc, specs, stage)
+            problems += _disagreements(w, perception, orc, specs, stage)
     finally:
         w.close()
+    assert not problems, problems
 
 
-def _agrees_in_every_camera(w, perception, orc, specs, stage) -> None:
-    """Every robot's camera: the same classes as the oracle, each grasp point within 5 mm."""
+def _disagreements(w, perception, orc, specs, stage) -> list[str]:
+    """Where a robot's camera differs from the oracle: other classes, or a grasp point 5 mm or more away."""
     present = [(0, 0, _top(w, o), n) for n, o in w.objects.items()]
     covered = {o.body for n, o in w.objects.items() if _covered(n, _top(w, o), present, specs)}
+    out = []
     for robot in w.robots:
         image = RGBDCamera(w, robot, w.cell.camera).capture()
         truth = [d for d in orc.detect(image) if d.instance_hint not in covered]
         got = perception.detect(image)
-        assert sorted(d.object_class for d in got) == sorted(d.object_class for d in truth), (robot, stage)
+        classes, want = sorted(d.object_class for d in got), sorted(d.object_class for d in truth)
+        if classes != want:
+            out.append(f"{robot} stage {stage}: classes {classes}, oracle {want}")
+            continue
         for d in truth:
             near = min(np.linalg.norm(g.grasp_point - d.grasp_point) for g in got if g.object_class == d.object_class)
-            assert near < 0.005, (robot, d.object_class, near)
+            if not near < 0.005:
+                out.append(f"{robot} stage {stage}: {d.object_class} grasp point {near * 1000:.1f} mm off")
+    return out
 
 
 def _top(w, obj) -> np.ndarray:
@@ -99,6 +107,7 @@ def _top(w, obj) -> np.ndarray:
 @pytest.mark.parametrize("cell,pack", [("ur10_x2", "generated:2006"), ("ur10_x3", "generated:2010")])
 def test_agrees_with_oracle_on_a_generated_pack(perception, cell, pack):
     w = World(load_cell(cell), load_pack(pack))
+    problems: list[str] = []
     try:
         robots = {r.body for r in w.robots.values()}
         perception.robot_bodies = robots
@@ -116,6 +125,7 @@ def test_agrees_with_oracle_on_a_generated_pack(perception, cell, pack):
                 gone = (stage >= 1 and name == "Battery_Top") or (stage == 2 and name != "Battery_Top" and name not in bottom) or stage == 3
                 if gone:
                     p.resetBasePositionAndOrientation(o.body, [0.1 * i, 3.0, 0.5], [0, 0, 0, 1], physicsClientId=w.client)
-            _agrees_in_every_camera(w, perception, orc, specs, stage)
+            problems += _disagreements(w, perception, orc, specs, stage)
     finally:
         w.close()
+    assert not problems, problems
