@@ -306,8 +306,8 @@ def _cmd(args) -> int:
         err.print(f"error: {e}", style="red", markup=False, soft_wrap=True)
         return 2
     n_seeds = args.seeds if args.seeds is not None else (1 if args.packs else 3)
-    if n_seeds < 1 or args.jobs < 1 or any(not 0 < s <= 1 for s in speeds):
-        err.print("error: --seeds and --jobs must be >= 1 and every speed in (0, 1]", style="red", markup=False)
+    if n_seeds < 1 or any(not 0 < s <= 1 for s in speeds):  # (--jobs is checked above)
+        err.print("error: --seeds must be >= 1 and every speed in (0, 1]", style="red", markup=False)
         return 2
     seeds = list(range(n_seeds))
     t0 = time.perf_counter()

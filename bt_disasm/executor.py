@@ -374,9 +374,7 @@ class Episode:
             "in_correct_bin": sum(o["in_correct_bin"] for o in objects),
             "total": len(objects),
             "makespan_s": _r(max((o["t_drop"] for o in objects if o["t_drop"] is not None), default=0.0)),
-            # nothing else can start before what covers everything is grasped: the serial part of the work
-            "serial_s": _r(max(serial)) if (serial := [o["t_grasp"] for o, spec in zip(objects, self.pack.objects)
-                                                         if "*" in spec.covers and o["t_grasp"] is not None]) else None,
+            "serial_s": _serial_s(objects, self.pack),
             "sim_time_s": _r(w.time),
             "collisions": len(self.monitor.collisions),
             "protective_stops": len(self.monitor.protective_stops),
@@ -406,6 +404,12 @@ class Episode:
     def close(self) -> None:
         self.services.motion.scene.close()
         self.world.close()
+
+
+def _serial_s(objects: list[dict], pack: PackConfig) -> float | None:
+    """When what covers everything was grasped (nothing else can start before): the serial part of the work."""
+    grasps = [o["t_grasp"] for o, spec in zip(objects, pack.objects) if "*" in spec.covers and o["t_grasp"] is not None]
+    return _r(max(grasps)) if grasps else None
 
 
 def _r(x: float, nd: int = 3) -> float:
