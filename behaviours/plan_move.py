@@ -103,7 +103,7 @@ class PlanMove(DisasmBehaviour):
         if goal == "drop":
             self._drop_poses = pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m)
             return motion.ik_goal(robot, self._drop_poses, q_ref)
-        ignore = pick.stack_bodies(motion, self.objects, tr)
+        ignore = pick.stack_bodies(motion, self.objects, tr, p.hover_m)
         others = motion.others_rest(robot)
 
         def corridor_clear(q, T):  # the descent below this pose and the lift must be free too

@@ -46,7 +46,7 @@ class VacuumGrasp(DisasmBehaviour):
             self._error = "unknown target"
             return
         # the target and what lies under it may be touched by the cup / held object on the vertical moves
-        self._ignore = pick.stack_bodies(sv.motion, self.objects, self._track)
+        self._ignore = pick.stack_bodies(sv.motion, self.objects, self._track, self.params.hover_m)
         T = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         self._above = T  # where the approach starts: the way back out if the cup finds nothing
         self._reason = None

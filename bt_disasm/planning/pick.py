@@ -11,18 +11,40 @@ import math
 
 import numpy as np
 
+from bt_disasm.sim.urdf import CUP_RADIUS
 from bt_disasm.worldmodel import footprint_overlap
 
 from .errors import ConflictError
+from .parking import _dist_to_polygon
 from .scene import HELD_DEPTH_M
 
 
-def stack_bodies(motion, model, track) -> frozenset[int]:
-    """Planning-scene bodies of the target and what lies under it (touched on the vertical moves)."""
+def stack_bodies(motion, model, track, hover_m: float = 0.0) -> frozenset[int]:
+    """Planning-scene bodies the vertical moves of a pick may come close to: the target, what lies under it
+    and, with ``hover_m``, what the cup passes over (:func:`passed_over`)."""
     motion.sync()
     scene = motion.scene
     ids = [t.id for t in model.active() if t.id == track.id or footprint_overlap(t, track) > 0.2]
+    if hover_m > 0:
+        ids += passed_over(model, track, hover_m)
     return frozenset(scene.track_bodies[i] for i in ids if i in scene.track_bodies)
+
+
+def passed_over(model, track, hover_m: float, reach_m: float = CUP_RADIUS + 0.01) -> list[int]:
+    """Tracks beside the target, within ``reach_m`` of its grasp point, whose tops lie no higher than the
+    target's plus half the hover: the cup stops ``hover_m`` over the target's top, so it passes over them.
+    Why: a cup wider than a cable overhangs the cables beside it by a few millimetres at the grasp; the
+    planning clearance, meant for moves, would rule out every pick of side-by-side cables although nothing
+    touches."""
+    g = np.asarray(track.grasp_point[:2], dtype=float)
+    out = []
+    for t in model.active():
+        if t.id == track.id or t.top_z > track.top_z + hover_m / 2:
+            continue
+        if _dist_to_polygon(g, t.corners()) <= reach_m:
+            out.append(t.id)
+    return out
+
 
 
 def lift_top_z(cell, pack, grasp_tool_z: float) -> float:
