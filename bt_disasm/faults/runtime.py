@@ -4,9 +4,10 @@
   grasp point gets a horizontal error.
 - ``FaultRuntime.before_tick`` (called by the executor before each tick) lets a held object slip off the cup on
   its way out of the pack (it falls where it is, and the world model marks it lost until a look finds it
-  again), and takes a robot out of service at its time (it takes no new work, what it held drops, its claims,
+  again), and takes a robot out of service at its time (it takes no new work, its claims,
   zones and pick corridor are given back, the motion it committed runs to its end, and the coordinator never
-  asks it to yield again).
+  asks it to yield again). What it holds falls only where a slip may (flat on clear floor) or outside the tray;
+  where it would land on the pack the cup keeps it.
 - ``FaultRuntime.report`` fills in each fault's outcome from ground truth at the end.
 
 Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
@@ -79,6 +80,7 @@ class FaultRuntime:
     def __init__(self, services: Services, injector: FaultInjector, dt: float):
         self.sv, self.injector, self.dt = services, injector, dt
         self.dropped_outside: list[str] = []  # dropped where no camera looks (by a robot going down)
+        self.kept_by_down: dict[str, str] = {}  # robot gone down -> what its cup kept (it would have landed on the pack)
 
     @classmethod
     def attach(cls, services: Services, injector: FaultInjector, dt: float) -> FaultRuntime:
@@ -131,6 +133,10 @@ class FaultRuntime:
             return True
         x, y = tool[2, :2]
         return not sv.pack.over_tray(x, y, -TRAY_INSET_M)
+
+    def _over_pack(self, obj: str) -> bool:
+        pos, _ = self.sv.world.object_pose(obj)
+        return bool(self.sv.pack.over_tray(pos[0], pos[1]))
 
     def _floor_below(self, obj: str, bottom: float) -> bool:
         """Nothing but the tray's floor under the held object's footprint: it would land flat, where a look can
@@ -189,17 +195,30 @@ class FaultRuntime:
 
     def _robot_down(self, robot: str, now: float) -> None:
         sv = self.sv
-        # it takes no new work from now and its vacuum lets go, but the motion it has committed runs to its end
-        # (a stop in mid-motion would break the plans the others timed against that motion: they would drive
-        # into an arm that is no longer where it said it would be)
-        dropped = self._drop_held(robot, now)
+        # it takes no new work from now, but the motion it has committed runs to its end (a stop in mid-motion
+        # would break the plans the others timed against that motion: they would drive into an arm that is no
+        # longer where it said it would be). What it holds falls where it is, with this fault model's rule for
+        # slips: over the pack it falls only where it lands flat on clear floor; where it would land on the pack
+        # (tilted on a stack, where no cup can take it again) the vacuum keeps it and the robot withdraws with it
+        held = sv.grippers[robot].held
+        dropped = None
+        if held is not None and self._over_pack(held):
+            pos, _ = sv.world.object_pose(held)
+            bottom = pos[2] - max(sv.world.objects[held].spec.size) / 2
+            if self._floor_below(held, bottom):
+                dropped = self._drop_held(robot, now, onto_floor=True)
+            else:
+                self.kept_by_down[robot] = held
+        elif held is not None:
+            dropped = self._drop_held(robot, now)
         sv.reservations.release_claims(robot, now)
         sv.reservations.release_zones(robot, now, at_home=True)
         sv.motion.scene.release(robot)
         sv.removals.aborted(robot)
         sv.coordinator.robot_down(robot, now)
         self.injector.pending_slips.pop(robot, None)
-        f = self.injector.record("robot_down", now, robot, None, f"out of service from t={now:.1f} s" + (f", dropping {dropped}" if dropped else ""))
+        what = f", dropping {dropped}" if dropped else (f", still holding {held}" if robot in self.kept_by_down else "")
+        f = self.injector.record("robot_down", now, robot, None, f"out of service from t={now:.1f} s" + what)
         sv.log("ERROR", str(f))
 
     # ------------------------------------------------------------------ the end of the run
@@ -208,6 +227,7 @@ class FaultRuntime:
         inj, sv = self.injector, self.sv
         # what no robot still up could take, and was not done before its robot went down
         left = [n for n in only_down_can_take(sv.cell, sv.pack, set(inj.down)) if not in_right_bin(n)]
+        left += [n for n in self.kept_by_down.values() if n not in left and not in_right_bin(n)]  # on a down robot's cup
         for f in inj.injected:
             if f.kind == "robot_down":
                 live_work = [o.name for o in sv.pack.objects if o.name not in left]
@@ -256,8 +276,11 @@ def only_down_can_take(cell: CellConfig, pack: PackConfig, down: set[str], fract
 
 
 def live_robot_can_take(sv: Services, track: Track, reach_fraction: float) -> bool:
-    """Can some robot that is not down reach ``track`` and put it in a bin of its own?"""
+    """Can some robot that is not down reach ``track`` and put it in a bin of its own? (Not what is on the cup
+    of a robot that went down.)"""
     inj = sv.faults
+    if inj is not None and track.state == TrackState.GRASPED and track.owner is not None and inj.is_down(track.owner):
+        return False
     for rc in sv.cell.robots:
         if inj is not None and inj.is_down(rc.name):
             continue

@@ -9,7 +9,7 @@ from bt_disasm.executor import RunOptions, run_episode
 from bt_disasm.faults import robots_down
 
 # small packs of generator version 1 (the numbers below are theirs), kept as files: tests/data/v1packs
-V1 = {s: str(Path(__file__).resolve().parents[1] / "data" / "v1packs" / f"generated_v1_{s}.yaml") for s in (0, 1, 5)}
+V1 = {s: str(Path(__file__).resolve().parents[1] / "data" / "v1packs" / f"generated_v1_{s}.yaml") for s in (0, 1, 5, 8)}
 
 
 def _run(**kw) -> dict:
@@ -49,6 +49,19 @@ def test_what_only_the_downed_robot_could_take_is_named_and_the_run_ends():
     assert r["faults"]["only_down_robots_can_take"] == ["Battery_Top"]
     (down,) = r["faults"]["injected"]
     assert down["outcome"] == "not recovered" and "only ur10_2 could take Battery_Top" in down["detail"]
+
+
+def test_a_robot_going_down_over_the_pack_keeps_what_would_land_on_it():
+    # ur10_2 goes down carrying Plate_1 over a leaf-cell stack: dropped there it would lie tilted on the stack,
+    # where no cup can take it again (the other robot came down on it: a collision, a wrong bin, a stall)
+    r = _run(pack=V1[8], faults="robot_down=ur10_2@7")
+    (down,) = r["faults"]["injected"]
+    assert "still holding Plate_1" in down["detail"] and down["outcome"] == "recovered"
+    assert r["faults"]["only_down_robots_can_take"] == ["Plate_1"]
+    assert r["collisions"] == 0 and r["stall"] is None  # the others finish, then the run ends: no wait for the plate
+    assert r["in_correct_bin"] == r["total"] - 1
+    (plate,) = [o for o in r["objects"] if not o["in_correct_bin"]]
+    assert plate["name"] == "Plate_1" and plate["reason"] == "held" and plate["held_by"] == "ur10_2"
 
 
 def test_without_faults_the_report_has_an_empty_faults_block():
