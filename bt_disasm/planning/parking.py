@@ -14,7 +14,7 @@ import numpy as np
 TURNS_DEG = (170, -170, 150, -150, 120, -120, 90, -90, 60, -60)
 
 
-def _dist_to_polygon(pt: np.ndarray, poly: np.ndarray) -> float:
+def dist_to_polygon(pt: np.ndarray, poly: np.ndarray) -> float:
     """Distance from a 2-D point to a convex polygon (0 inside)."""
     inside = True
     best = math.inf
@@ -49,7 +49,7 @@ def parking_pose(motion, cell, pack, robot: str) -> np.ndarray | None:
         if not motion.scene.state_valid(robot, q, others, frozenset(), motion.opts.robot_margin, claims=False):
             continue
         pts = motion.scene.link_points(robot, q)[:, :2]
-        from_tray = min(_dist_to_polygon(pt, tray) for pt in pts)
+        from_tray = min(dist_to_polygon(pt, tray) for pt in pts)
         from_bases = min((float(np.linalg.norm(pt - b)) for pt in pts for b in bases), default=math.inf)
         score = (round(from_tray, 3), round(min(from_bases, 2.0), 3))
         if best_score is None or score > best_score:

@@ -15,7 +15,7 @@ from bt_disasm.sim.urdf import CUP_RADIUS
 from bt_disasm.worldmodel import footprint_overlap
 
 from .errors import ConflictError
-from .parking import _dist_to_polygon
+from .parking import dist_to_polygon
 from .scene import HELD_DEPTH_M
 
 
@@ -41,7 +41,7 @@ def passed_over(model, track, hover_m: float, reach_m: float = CUP_RADIUS + 0.01
     for t in model.active():
         if t.id == track.id or t.top_z > track.top_z + hover_m / 2:
             continue
-        if _dist_to_polygon(g, t.corners()) <= reach_m:
+        if dist_to_polygon(g, t.corners()) <= reach_m:
             out.append(t.id)
     return out
 

@@ -22,6 +22,7 @@ from bt_disasm.sim.world import Box, create_static_boxes, load_arm
 from bt_disasm.worldmodel import Track, WorldModel
 
 GROUP_STATIC, GROUP_ROBOT, GROUP_HELD, GROUP_GHOST = 1, 2, 4, 8
+CLEARANCE_M = 0.004  # what the arm and what it holds keep from the cell and the pack when they move
 HELD_DEPTH_M = 0.03  # assumed thickness of a held object below the cup (the camera sees only its top)
 HELD_TOUCHES = ("wrist_3_link", "flange", "tool_body", "tool_link")  # links that hold the object
 _JOINTS = list(range(6))
@@ -54,7 +55,7 @@ def joint_bounds(home_q) -> tuple[np.ndarray, np.ndarray]:
 
 
 class PlanningScene:
-    def __init__(self, fixtures: list[Box], robots: list[tuple[str, tuple, float, tuple]], floor_z: float, clearance: float = 0.004):
+    def __init__(self, fixtures: list[Box], robots: list[tuple[str, tuple, float, tuple]], floor_z: float, clearance: float = CLEARANCE_M):
         self.client = c = p.connect(p.DIRECT)
         self.clearance = clearance
         self.floor_z = floor_z

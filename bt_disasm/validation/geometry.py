@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..planning.parking import dist_to_polygon
+
 if TYPE_CHECKING:
     from ..config import CellConfig, PackConfig
 
@@ -114,10 +116,10 @@ def cell_problems(cell: CellConfig) -> list[Problem]:
 # ------------------------------------------------------------------------------------------------ pack alone
 
 
-def order_cycle(pack: PackConfig) -> list[str] | None:
-    """A cycle of "must go before" (covers and holds), as object names, or None."""
+def must_go_before(pack: PackConfig) -> dict[str, list[str]]:
+    """Object -> the objects that must go before it (what covers or holds it)."""
     specs = {o.name: o for o in pack.objects}
-    before: dict[str, list[str]] = {n: [] for n in specs}  # object -> objects that must go before it
+    before: dict[str, list[str]] = {n: [] for n in specs}
     for o in pack.objects:
         for c in o.covers:
             for n in specs if c == "*" else [c]:
@@ -126,6 +128,13 @@ def order_cycle(pack: PackConfig) -> list[str] | None:
         for held in o.holds:
             if held in before:
                 before[held].append(o.name)
+    return before
+
+
+def order_cycle(pack: PackConfig) -> list[str] | None:
+    """A cycle of "must go before" (covers and holds), as object names, or None."""
+    specs = {o.name: o for o in pack.objects}
+    before = must_go_before(pack)
     state: dict[str, int] = {}
     stack: list[str] = []
 
@@ -219,7 +228,7 @@ def placement_problems(pack: PackConfig) -> list[Problem]:
 
 def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.85) -> list[Problem]:
     """The tray clear of the cell's bins and bases; every object within ``fraction`` of the reach of a robot with
-    a bin for its class; every object fits its class's bins."""
+    a bin for its class; every object fits its class's bins; the cup has room to take every object."""
     from ..config import SHOULDER_Z_M, reach_report
 
     out: list[Problem] = []
@@ -270,6 +279,45 @@ def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.8
                                    f"{o.name} ({fx:.2f} x {fy:.2f} m) does not fit {cell.name}'s bin {b.name}",
                                    f"the bin is {bx:.2f} x {by:.2f} m inside; an object may overhang it by "
                                    f"{BIN_OVERHANG_M * 100:.0f} cm"))
+    from ..planning.scene import CLEARANCE_M
+    from ..sim.urdf import CUP_RADIUS
+
+    return out + cup_room_problems(pack, cell.coordination.hover_m, CUP_RADIUS, CLEARANCE_M)
+
+
+def cup_room_problems(pack: PackConfig, hover_m: float, cup_radius_m: float, clearance_m: float) -> list[Problem]:
+    """Objects the suction cup can never come down on: something that stands higher than the object's top lies
+    within the cup's radius (plus the planning clearance) of its grasp point, in every order the covers and
+    holds allow. The cup stops ``hover_m`` above the top face and passes over what lies lower (planning.pick).
+    Why a search over orders: a taller neighbour that can go first is no problem; removing objects only makes
+    room, so taking any object that can be taken, until none can, finds an order if there is one."""
+    if order_cycle(pack):
+        return []  # reported on its own
+    polys = footprints(pack)
+    tops = {o.name: o.xyz[2] + o.half_height for o in pack.objects}
+    before = must_go_before(pack)
+    reach = cup_radius_m + clearance_m
+    taller: dict[str, set[str]] = {}
+    for o in pack.objects:
+        g = np.array(o.xyz[:2], dtype=float)
+        taller[o.name] = {q.name for q in pack.objects if q is not o and tops[q.name] > tops[o.name] + hover_m / 2
+                          and dist_to_polygon(g, polys[q.name]) < reach}
+    left = {o.name for o in pack.objects}
+    while True:
+        free = [n for n in left if not (set(before[n]) & left) and not (taller[n] & left)]
+        if not free:
+            break
+        left -= set(free)
+    index = {o.name: i for i, o in enumerate(pack.objects)}
+    out = []
+    for n in sorted(left, key=index.__getitem__):
+        if taller[n] & left and not (set(before[n]) & left - taller[n]):
+            them = sorted(taller[n] & left, key=index.__getitem__)
+            out.append(Problem("pack", ("objects", index[n], "xyz"),
+                               f"the suction cup has no room to take {n}: {', '.join(them)} "
+                               f"stand{'s' if len(them) == 1 else ''} higher within {reach * 1000:.0f} mm of its grasp point "
+                               f"(the top face's centre) and cannot go first",
+                               f"the cup is {cup_radius_m * 2000:.0f} mm across; move {n} or its neighbours apart"))
     return out
 
 

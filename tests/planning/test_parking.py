@@ -8,7 +8,7 @@ import pytest
 
 from bt_disasm.config import load_cell, load_pack
 from bt_disasm.planning.motion import MotionOptions, MotionService
-from bt_disasm.planning.parking import _dist_to_polygon, parking_pose
+from bt_disasm.planning.parking import dist_to_polygon, parking_pose
 from bt_disasm.planning.scene import PlanningScene
 from bt_disasm.sim.world import World
 from bt_disasm.worldmodel import WorldModel
@@ -32,8 +32,8 @@ def test_every_robot_has_a_free_parking_pose_away_from_the_tray(cell_motion):
         q = parking_pose(motion, cell, pack, rc.name)
         assert q is not None
         assert motion.scene.state_valid(rc.name, q, motion.others_rest(rc.name), frozenset(), motion.opts.robot_margin)
-        park = min(_dist_to_polygon(p, tray) for p in motion.scene.link_points(rc.name, q)[:, :2])
-        home = min(_dist_to_polygon(p, tray) for p in motion.scene.link_points(rc.name, rc.home_q)[:, :2])
+        park = min(dist_to_polygon(p, tray) for p in motion.scene.link_points(rc.name, q)[:, :2])
+        home = min(dist_to_polygon(p, tray) for p in motion.scene.link_points(rc.name, rc.home_q)[:, :2])
         assert park > home + 0.2, (rc.name, park, home)
         assert np.array_equal(q, parking_pose(motion, cell, pack, rc.name))
 
@@ -47,5 +47,5 @@ def test_a_declared_park_q_is_used(cell_motion):
 
 def test_a_point_inside_the_polygon_is_at_distance_zero():
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
-    assert _dist_to_polygon(np.array([0.5, 0.5]), square) == 0.0
-    assert _dist_to_polygon(np.array([2.0, 0.5]), square) == pytest.approx(1.0)
+    assert dist_to_polygon(np.array([0.5, 0.5]), square) == 0.0
+    assert dist_to_polygon(np.array([2.0, 0.5]), square) == pytest.approx(1.0)
