@@ -39,6 +39,7 @@ class VacuumGrasp(DisasmBehaviour):
         self._pending = None
         self._retry_at = self.now
         self._keep_corridor = False
+        self._guard = None
         sv, robot = self.sv, self.robot
         sv.grippers[robot].seal_failed = False  # GraspSealFailed tells of this attempt only
         self._track = self.objects.tracks.get(self.get_input("target"))
@@ -57,6 +58,8 @@ class VacuumGrasp(DisasmBehaviour):
         # the pick corridor claimed with the pregrasp is done with (unless a regrasp follows: the vacuum failed)
         if self.services is not None and not getattr(self, "_keep_corridor", False):
             self.sv.motion.scene.release(self.robot)
+        if self.services is not None and getattr(self, "_guard", None) is not None:
+            self.sv.grippers[self.robot].unguard()
 
     def _start(self, make, label: str, optional: bool = False) -> None:
         """Plan and commit a Cartesian segment; wait (RUNNING) while it conflicts with where others rest."""
@@ -69,6 +72,8 @@ class VacuumGrasp(DisasmBehaviour):
         try:
             self._segment = self.sv.motion.commit(self.robot, make(), label)
             self._pending = None
+            if label == "approach":  # stop at once on a surface felt well above the target's top
+                self._guard = self.sv.grippers[self.robot].guard(pick.guard_height(self._track, self.params.unseen_margin_m), self.params.guard_gap_m)
         except (ConflictError, BlockedError) as e:  # others rest or pick in the way: they move on
             if optional and isinstance(e, BlockedError):
                 self._segment = self._pending = None
@@ -99,6 +104,9 @@ class VacuumGrasp(DisasmBehaviour):
         while True:
             if self._error is not None:
                 return self.fail(self._error)
+            if self._segment is not None and self._segment.aborted and self._guard is not None and self._guard.tripped:
+                self._on_unseen()
+                continue
             if self._segment is not None and self._segment.aborted:
                 return self.fail("protective stop")
             if self._pending is not None:
@@ -118,10 +126,28 @@ class VacuumGrasp(DisasmBehaviour):
                 # arm's whole way out of the pack in time (they time their own moves in right behind it)
                 return py_trees.common.Status.SUCCESS
 
+    def _on_unseen(self) -> None:
+        """The guard stopped the approach on a surface above the target's top: something perception missed lies
+        on the target. Back out the way it came; the target is to be looked at again before anyone picks it."""
+        sv, robot, tr = self.sv, self.robot, self._track
+        t, felt = self._guard.tripped
+        self._guard = None
+        sv.log("WARN", f"{robot}: the cup felt a surface {(felt - tr.top_z) * 1000:.0f} mm above the top of {tr.label} "
+                       f"at t={t:.2f} s: something not seen lies on it; backing out to look again")
+        tr.stale = True
+        self.objects_written()
+        self._reason = "something not seen lies on the target"
+        self._segment = None
+        self._phase = "retreat"
+        self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
+
     def _on_contact(self) -> None:
         """The cup is down: attach what it touches and commit the lift, or back out if it felt nothing."""
         sv, robot = self.sv, self.robot
         gripper = sv.grippers[robot]
+        if self._guard is not None:
+            gripper.unguard()
+            self._guard = None
         touched = gripper.sense()
         if touched is not None and not gripper.attach(touched) and gripper.seal_failed:
             # the cup felt the object but the vacuum did not seal (an injected fault): the track is right, so

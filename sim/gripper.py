@@ -6,13 +6,41 @@ the way is visible to the contact monitor, and on release it falls into the bin 
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from bt_disasm.sim._pybullet import p
 
 from .kinematics import matrix_from_quat, quat_from_matrix
+from .urdf import CUP_RADIUS
 from .world import World
 
 SEAL_DISTANCE_M = 0.008  # the cup seals when an object surface is this close to the suction plane
+# where the face feels (tool frame offsets, the face's plane; the tool points down): the centre and two rings
+_FACE_POINTS = np.array([[0.0, 0.0, 0.0]] + [[f * CUP_RADIUS * np.cos(a), f * CUP_RADIUS * np.sin(a), 0.0]
+                                             for f, n in ((0.45, 6), (0.9, 8)) for a in np.arange(n) * 2 * np.pi / n])
+
+
+@dataclass
+class ContactGuard:
+    """A guarded approach: the arm stops at once when the cup's face comes within ``gap_m`` of a surface that
+    lies higher than ``above_z`` (world z), as a real cell's move-until-contact does. Why: a surface felt well
+    above the target's perceived top is an object perception missed (a screw on a cable); going on would push
+    the cup into it and seal on the wrong object."""
+
+    robot: str
+    cup: "VacuumGripper"
+    above_z: float
+    gap_m: float
+    tripped: tuple[float, float] | None = None  # (time, height of the surface felt)
+
+    def check(self, world: World) -> None:
+        felt = self.cup.face_surface(self.gap_m)
+        if felt is not None and felt > self.above_z:
+            r = world.robots[self.robot]
+            r.controller.truncate(world.time, r.q)
+            self.tripped = (world.time, felt)
+            world.guards.pop(self.robot, None)
 
 
 class VacuumGripper:
@@ -41,6 +69,31 @@ class VacuumGripper:
                 if pt[8] <= best_d:
                     best, best_d = name, pt[8]
         return best
+
+    def face_surface(self, max_gap: float) -> float | None:
+        """Height of the highest object surface straight under the cup's face within ``max_gap`` (None: nothing
+        there), felt along rays through the face (one batch per call: this runs at every physics step of a
+        guarded approach). What stands beside the cup does not count (the cup points down in a pick)."""
+        w = self.world
+        tool_pos, _ = w.link_pose(self.robot, "tool_link")
+        starts = np.asarray(tool_pos, dtype=float) + _FACE_POINTS - np.array([0.0, 0.0, 5e-4])  # not on the cup itself
+        ends = starts - np.array([0.0, 0.0, max_gap])
+        best = None
+        for hit in p.rayTestBatch(starts.tolist(), ends.tolist(), physicsClientId=w.client):
+            name = w.body_to_object.get(hit[0])
+            if name is not None and not w.objects[name].removed:
+                z = hit[3][2]
+                best = z if best is None else max(best, z)
+        return best
+
+    def guard(self, above_z: float, gap_m: float) -> ContactGuard:
+        """Arm a guarded approach (see ContactGuard); it disarms itself when it trips."""
+        g = ContactGuard(self.robot, self, above_z, gap_m)
+        self.world.guards[self.robot] = g
+        return g
+
+    def unguard(self) -> None:
+        self.world.guards.pop(self.robot, None)
 
     def attach(self, name: str) -> bool:
         """Attach ``name`` if the cup senses it. The object's current pose relative to the tool is kept."""

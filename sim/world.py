@@ -217,6 +217,8 @@ class World:
         # robot -> held object's pose in the tool frame: carried objects follow the cup rigidly every physics
         # step (a constraint against a teleported kinematic arm lags and lets a big cover swing loose)
         self.carry_rel: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        # robot -> a guard checked at every physics step while armed (the gripper's guarded approach)
+        self.guards: dict[str, object] = {}
 
     # ------------------------------------------------------------------ robots
     def _set_q(self, robot: SimRobot, q) -> None:
@@ -313,6 +315,8 @@ class World:
             self.time = t
             self.steps += 1
             self._settle()
+            for g in list(self.guards.values()):
+                g.check(self)
             if self.on_physics_step is not None:
                 self.on_physics_step(self)
 

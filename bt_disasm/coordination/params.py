@@ -41,6 +41,8 @@ class CoordinationParams:
     stall_s: float = 60.0  # an episode with nothing removed for this long ends FAILURE with a stall report
     # --- pick geometry (bt_disasm.planning.pick)
     hover_m: float = 0.002  # the grasp stops this far above the perceived surface: the cup seals without pressing
+    guard_gap_m: float = 0.005  # a guarded approach stops when the cup's face is this close to a surface ...
+    unseen_margin_m: float = 0.006  # ... that lies this much above the target's perceived top (an unseen object)
     drop_fit_m: float = 0.06  # an object this much narrower than its bin both ways may be dropped a quarter turn round
     clear_margin_m: float = 0.1  # ClearOfPack: added to the tray's footprint
     clear_height_m: float = 0.3  # ClearOfPack: above the tray's top

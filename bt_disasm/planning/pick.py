@@ -67,6 +67,12 @@ def grasp_pose(track, T_above: np.ndarray, hover_m: float) -> np.ndarray:
     return T
 
 
+def guard_height(track, unseen_margin_m: float) -> float:
+    """The height above which a surface felt on the way down is not the target's: what perception saw of the
+    target's top, plus a margin for its error (VacuumGrasp arms the gripper's guard with it)."""
+    return float(track.top_z) + unseen_margin_m
+
+
 def pregrasp_point(cell, track) -> np.ndarray:
     return track.grasp_point + np.array([0.0, 0.0, cell.approach_height_m])
 

@@ -82,3 +82,72 @@ def test_an_object_resting_on_an_arm_is_not_frozen_in_place(world):
     assert w.objects["Screw_2"].dynamic is False  # at rest on the table: frozen
     assert w.objects["Screw_1"].dynamic is True
     assert w.object_pose("Screw_1")[0][2] > hi[2] - 0.01  # it rests on the base, not sunk through it
+
+
+class _Line:
+    """A straight joint-space move from ``qa`` to ``qb`` in ``duration`` seconds (the controller's members)."""
+
+    def __init__(self, qa, qb, duration):
+        self.positions = np.array([qa, qb])
+        self.duration = duration
+
+    def sample(self, t):
+        f = min(max(t / self.duration, 0.0), 1.0)
+        return (1 - f) * self.positions[0] + f * self.positions[1]
+
+    def sample_many(self, ts):
+        return np.array([self.sample(t) for t in ts])
+
+
+def _without_cover(w):
+    import pybullet as p
+
+    w.wake("Battery_Top")
+    p.resetBasePositionAndOrientation(w.objects["Battery_Top"].body, [0, 0, -2], [0, 0, 0, 1], physicsClientId=w.client)
+    w.objects["Battery_Top"].removed = True
+
+
+def test_a_guarded_approach_stops_above_an_unseen_object_before_touching_it(world):
+    """The cup comes down on a cable that perception thinks is bare, with a screw on it: the guard, armed for
+    surfaces above the cable's top, stops the arm with the face over the screw, and nothing touches."""
+    import pybullet as p
+
+    w = world
+    _without_cover(w)
+    r = w.robots["ur10_1"]
+    g = VacuumGripper(w, "ur10_1")
+    cable, screw = w.object_pose("Cable_1")[0], w.object_pose("Screw_1")[0]
+    cable_top = cable[2] + w.objects["Cable_1"].spec.half_height
+    screw_top = screw[2] + w.objects["Screw_1"].spec.half_height
+    above = np.array([screw[0], screw[1], cable_top + 0.002])
+    _move_tool(w, "ur10_1", above + [0, 0, 0.06])
+    T = pose_matrix(above, tool_down_rotation(0.0))
+    q_down = r.kin.ik_tool_candidates(T, r.q, np.full(6, -2 * np.pi), np.full(6, 2 * np.pi))[0]
+    seg = r.controller.commit(w.time, _Line(r.q.copy(), q_down, 1.0), "approach")
+    guard = g.guard(above_z=cable_top + 0.006, gap_m=0.005)
+    for _ in range(40):
+        w.step(1 / 30)
+    assert guard.tripped is not None and seg.aborted
+    assert guard.tripped[1] == pytest.approx(screw_top, abs=1e-3)
+    face_z = w.link_pose("ur10_1", "tool_link")[0][2]
+    assert screw_top < face_z <= screw_top + 0.005 + 0.002  # stopped within the gap, one physics step late at most
+    assert not p.getContactPoints(r.body, w.objects["Screw_1"].body, physicsClientId=w.client)
+    assert "ur10_1" not in w.guards  # it disarmed itself
+
+
+def test_a_guard_lets_the_cup_come_down_on_the_surface_it_expects(world):
+    w = world
+    _without_cover(w)
+    r = w.robots["ur10_1"]
+    g = VacuumGripper(w, "ur10_1")
+    screw = w.object_pose("Screw_1")[0]
+    screw_top = screw[2] + w.objects["Screw_1"].spec.half_height
+    above = np.array([screw[0], screw[1], screw_top + 0.002])
+    _move_tool(w, "ur10_1", above + [0, 0, 0.06])
+    q_down = r.kin.ik_tool_candidates(pose_matrix(above, tool_down_rotation(0.0)), r.q, np.full(6, -2 * np.pi), np.full(6, 2 * np.pi))[0]
+    seg = r.controller.commit(w.time, _Line(r.q.copy(), q_down, 1.0), "approach")
+    guard = g.guard(above_z=screw_top + 0.006, gap_m=0.005)
+    for _ in range(40):
+        w.step(1 / 30)
+    assert guard.tripped is None and not seg.aborted
+    assert g.sense() == "Screw_1"
