@@ -19,6 +19,17 @@ from .resources import resolve_named
 DEFAULT_CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
 UR10_REACH_M = 1.3
 SHOULDER_Z_M = 0.1273  # the shoulder joint above the base: reach is measured from there
+# an object's colour when its pack gives none: the colours the shipped pack, the generator and so the learned
+# perception's training images use (an object of another colour is a scene that perception has not seen)
+CLASS_COLORS = {
+    "battery_top": (0.25, 0.55, 0.85, 1),
+    "screw": (0.8, 0.8, 0.2, 1),
+    "cable": (0.85, 0.25, 0.2, 1),
+    "plate": (0.5, 0.35, 0.65, 1),
+    "battery_module": (0.3, 0.3, 0.3, 1),
+    "leaf_cell": (0.55, 0.55, 0.6, 1),
+}
+OTHER_COLOR = (0.6, 0.6, 0.6, 1.0)
 
 
 class ConfigError(ValueError):
@@ -111,7 +122,7 @@ class ObjectSpec:
     xyz: tuple[float, float, float]  # centre, pack frame
     yaw: float = 0.0
     mass: float = 0.2
-    color: tuple[float, float, float, float] = (0.6, 0.6, 0.6, 1.0)
+    color: tuple[float, float, float, float] = OTHER_COLOR
     holds: tuple[str, ...] = ()  # objects this one fastens (screws hold cables)
     covers: tuple[str, ...] = ()  # objects hidden below this one ("*" = all others)
 
@@ -352,7 +363,7 @@ def pack_from_data(data: Any, path: Path) -> PackConfig:
         if shape not in ("box", "cylinder"):
             orr.fail(f"shape '{shape}' should be box or cylinder")
         size = orr.vec("size", 3 if shape == "box" else 2)
-        color = orr.get("color", [0.6, 0.6, 0.6, 1.0], list)
+        color = orr.get("color", list(CLASS_COLORS.get(cls, OTHER_COLOR)), list)
         objects.append(
             ObjectSpec(
                 name=name,

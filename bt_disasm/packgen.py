@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from .config import CLASS_COLORS
 from .validation.geometry import inside as _inside  # the shapes are shared with the validator
 from .validation.geometry import overlap as _overlap
 from .validation.geometry import rect as _rect
@@ -32,14 +33,6 @@ MAX_DRAWS = 2000
 GEOMETRY_TRIES = 200  # geometry draws for one structure before a new structure is drawn
 CABLE_MAX_M = 0.24  # the shipped cells' cable bins are 0.26 m inside: a longer cable lies across their walls
 
-COLORS = {
-    "battery_top": [0.25, 0.55, 0.85, 1],
-    "screw": [0.8, 0.8, 0.2, 1],
-    "cable": [0.85, 0.25, 0.2, 1],
-    "plate": [0.5, 0.35, 0.65, 1],
-    "battery_module": [0.3, 0.3, 0.3, 1],
-    "leaf_cell": [0.55, 0.55, 0.6, 1],
-}
 
 
 @dataclass(frozen=True)
@@ -152,7 +145,7 @@ def _draw(rng: np.random.Generator, seed: int, r: Ranges, st: Structure) -> dict
         d.update(size=[round(float(v), 4) for v in size], xyz=[round(float(v), 4) for v in xyz])
         if abs(yaw) > 1e-9:
             d["yaw_deg"] = round(math.degrees(yaw), 2)
-        d.update(mass=mass, color=COLORS[cls], **extra)
+        d.update(mass=mass, color=list(CLASS_COLORS[cls]), **extra)
         objects.append(d)
         return d
 

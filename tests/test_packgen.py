@@ -85,3 +85,20 @@ def test_a_pack_level_yaw_turns_objects_about_the_origin():
     assert px == pytest.approx(o.xyz[0]) and py == pytest.approx(o.xyz[1])
     assert pack.world_yaw(o) == pytest.approx(pack.yaw + o.yaw)
     assert pack.over_tray(*pack.to_world(0.0, 0.0)[:2]) and not pack.over_tray(*pack.to_world(pack.tray.outer[0], 0.0)[:2])
+
+
+def test_an_object_without_a_colour_gets_its_class_colour(tmp_path):
+    """Learned perception knows the classes by the colours it was trained on (the shipped pack's, the
+    generator's): a user's pack that gives none must not render every object grey."""
+    from bt_disasm.config import CLASS_COLORS, OTHER_COLOR, load_pack
+
+    f = tmp_path / "p.yaml"
+    f.write_text("name: p\nclasses: [battery_top, screw, cable, plate, battery_module, leaf_cell, fuse]\n"
+                 "tray: {outer: [0.66, 0.46, 0.12], wall: 0.01, floor: 0.01}\nobjects:\n"
+                 "  - {name: C, class: cable, size: [0.18, 0.03, 0.008], xyz: [0, 0, 0.014]}\n"
+                 "  - {name: F, class: fuse, size: [0.04, 0.02, 0.02], xyz: [0.2, 0.1, 0.02]}\n"
+                 "  - {name: L, class: leaf_cell, size: [0.14, 0.13, 0.0095], xyz: [-0.2, 0, 0.015], color: [0, 1, 0, 1]}\n")
+    colors = {o.name: o.color for o in load_pack(f).objects}
+    assert colors == {"C": CLASS_COLORS["cable"], "F": OTHER_COLOR, "L": (0.0, 1.0, 0.0, 1.0)}
+    gen = load_pack("generated:101")
+    assert all(o.color == CLASS_COLORS[o.object_class] for o in gen.objects)
