@@ -45,3 +45,21 @@ def test_a_cover_the_nearest_posture_cannot_carry_goes_to_its_bin_in_another():
     r = run_episode(RunOptions(cell="ur10_x1", pack=str(pack), perception="oracle", seed=0, time_limit_s=400.0))
     assert r["stall"] is None
     assert r["removed"] == r["total"] == r["in_correct_bin"] == 23 and r["collisions"] == 0
+
+
+def test_a_pack_of_side_by_side_cables_closer_than_the_cup_is_wide_completes():
+    """generated:27: four cables 37 mm apart on one module; the 44 mm cup overhangs the cables beside its
+    target, and the planning clearance ruled out every pick of them (both robots stalled with 15/20 removed).
+    The cup passes over what lies no higher than its target's top (planning.pick.passed_over)."""
+    r = run_episode(RunOptions(cell="ur10_x2", pack="generated:27", perception="oracle", seed=0, time_limit_s=300.0))
+    assert r["stall"] is None
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 20 and r["collisions"] == 0
+
+
+def test_a_hand_written_pack_the_generator_would_not_make_completes():
+    """A long narrow tray turned -8 degrees, two rows of four stacks (tests/data/user_packs holds two more:
+    one big module with six cables, a square pack with two modules)."""
+    pack = Path(__file__).parent / "data" / "user_packs" / "long_narrow.yaml"
+    r = run_episode(RunOptions(cell="ur10_x2", pack=str(pack), perception="learned", seed=0, time_limit_s=300.0))
+    assert r["stall"] is None
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 19 and r["collisions"] == 0
