@@ -213,14 +213,18 @@ _TOPPRA = None
 
 
 def _toppra():
-    """Lazy import: importing toppra pulls in matplotlib (~1.5 s)."""
+    """Lazy import: importing toppra pulls in matplotlib (~1.5 s). toppra's plotting helpers are never called
+    here, so its ``import matplotlib.pyplot`` is deferred (``bt_disasm.deferred``): about 0.4 s less."""
     global _TOPPRA
     if _TOPPRA is None:
-        import toppra
-        import toppra.algorithm
-        import toppra.constraint
-        import toppra.interpolator
-        from toppra.interpolator import AbstractGeometricPath
+        from bt_disasm.deferred import deferred_imports
+
+        with deferred_imports("matplotlib", "matplotlib.pyplot"):
+            import toppra
+            import toppra.algorithm
+            import toppra.constraint
+            import toppra.interpolator
+            from toppra.interpolator import AbstractGeometricPath
 
         class _LinearPath(AbstractGeometricPath):
             """q(s) = a + s d on [0, 1]: the exact straight segment (no spline overshoot)."""
