@@ -89,7 +89,9 @@ class Episode:
 
         registry = extended_registry(plugins=opts.plugins)
         root = load_tree(self.tree_file, self.robot_names, registry, overrides=opts.overrides, search_paths=opts.include_paths)
-        self.tree = py_trees.trees.BehaviourTree(root)
+        from .treefile.ticking import LeanBehaviourTree
+
+        self.tree = LeanBehaviourTree(root)  # py_trees' tree, less a per-tick walk that nothing uses
 
         from .sim.camera import RGBDCamera
         from .sim.gripper import VacuumGripper

@@ -21,6 +21,7 @@ from .recorder import CameraFrame, Detection2D, Geometry, Recorder
 
 BLACKBOARD_LOG = "log/blackboard"
 COORDINATION_LOG = "log/coordination"
+_INVALID = py_trees.common.Status.INVALID
 
 
 def _rgb(c) -> tuple[int, int, int]:
@@ -60,7 +61,8 @@ class EpisodeRecorder:
             kind = "box" if s.shape == "box" else "cylinder"
             self.rec.log_static_geometry(f"world/objects/{name}", [Geometry(kind, tuple(s.size), color=_rgb(s.color))])
         self.object_names = tuple(w.objects)
-        self._statuses: dict[str, str] = {}
+        self._statuses: dict[str, py_trees.common.Status] = {}  # node name -> its last logged status
+        self._nodes: list | None = None
         self._n_events = 0
         self._n_faults = 0
         self._n_res = 0
@@ -92,12 +94,15 @@ class EpisodeRecorder:
             rec.log_link_poses(tick, t, n, pos, quat)
         poses = [w.object_pose(n) for n in self.object_names]
         rec.log_object_poses(tick, t, self.object_names, np.array([p_[0] for p_ in poses]), np.array([p_[1] for p_ in poses]))
-        for node in ep.tree.root.iterate():
-            new = node.status.value
-            old = self._statuses.get(node.name, "INVALID")
-            if new != old:
-                rec.log_status_change(tick, t, self._node_path(node), old, new)
-                self._statuses[node.name] = new
+        if self._nodes is None:  # the tree's nodes in py_trees' iterate() order (its shape is fixed once built)
+            self._nodes = list(ep.tree.root.iterate())
+        statuses = self._statuses
+        for node in self._nodes:
+            new = node.status
+            old = statuses.get(node.name, _INVALID)
+            if new is not old:
+                rec.log_status_change(tick, t, self._node_path(node), old.value, new.value)
+                statuses[node.name] = new
         for robot, (image, dets) in list(sv.last_frames.items()):
             # what perception *found* (oracle or learned masks), over the arms (known from proprioception)
             seg = np.zeros(image.seg_body.shape, np.int32)
