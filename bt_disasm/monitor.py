@@ -88,6 +88,12 @@ class SafetyMonitor:
                         continue
                     if other == world.static_body and link == -1:
                         continue  # the base is bolted to the table
+                    # the broadphase pads its boxes (~2 cm): most pairs it returns are apart by their exact
+                    # AABBs, which hold the shapes, so they cannot interpenetrate (2/3 of the queries, skipped)
+                    olo, ohi = p.getAABB(other, olink, physicsClientId=c)
+                    if (lo[0] > ohi[0] or olo[0] > hi[0] or lo[1] > ohi[1] or olo[1] > hi[1]
+                            or lo[2] > ohi[2] or olo[2] > hi[2]):
+                        continue
                     pts = p.getClosestPoints(r.body, other, 0.0, linkIndexA=link, linkIndexB=olink, physicsClientId=c)
                     depth = -min((pt[8] for pt in pts), default=0.0)
                     if depth < PENETRATION_M:
