@@ -53,6 +53,24 @@ def joint_bounds(home_q) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
+class _BodyBoxes:
+    """A body's link AABBs as PyBullet gives them, their union (``lo``, ``hi``: plain floats, compared in
+    Python: numpy costs more than the test on three numbers), and the (L, 2, 3) array, made when first needed."""
+
+    __slots__ = ("boxes", "lo", "hi", "_links")
+
+    def __init__(self, boxes: list) -> None:
+        self.boxes = boxes
+        self.lo = tuple(map(min, zip(*(b[0] for b in boxes))))
+        self.hi = tuple(map(max, zip(*(b[1] for b in boxes))))
+        self._links: np.ndarray | None = None
+
+    def links(self) -> np.ndarray:
+        if self._links is None:
+            self._links = np.array(self.boxes)
+        return self._links
+
+
 class PlanningScene:
     def __init__(self, fixtures: list[Box], robots: list[tuple[str, tuple, float, tuple]], floor_z: float, clearance: float = 0.004):
         self.client = c = p.connect(p.DIRECT)
@@ -61,7 +79,7 @@ class PlanningScene:
         self.static_body = create_static_boxes(c, fixtures)
         self._filter(self.static_body, GROUP_STATIC, GROUP_ROBOT | GROUP_HELD)
         self.arms: dict[str, _Arm] = {}
-        self._aabb_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # body -> (link AABBs, whole AABB) while it stays put
+        self._aabb_cache: dict[int, _BodyBoxes] = {}  # body -> its link AABBs while it stays put
         self.held: dict[str, tuple[int, np.ndarray]] = {}  # robot -> (body, T_tool_obj)
         self._held_touching: dict[str, set[int]] = {}  # robot -> its links the held object may touch
         self._q: dict[str, np.ndarray] = {}
@@ -354,25 +372,27 @@ class PlanningScene:
         self.version += 1
         self._aabb_cache.clear()
 
-    def _link_aabbs(self, body: int) -> tuple[np.ndarray, np.ndarray]:
-        """(L, 2, 3) world AABBs of every link of ``body``, base included, and their union (2, 3); kept until
-        the body moves (set_q, claim, release drop it)."""
+    def _link_aabbs(self, body: int) -> _BodyBoxes:
+        """World AABBs of every link of ``body``, base included, and their union; kept until the body moves
+        (set_q, claim, release drop it)."""
         hit = self._aabb_cache.get(body)
         if hit is not None:
             return hit
         c = self.client
         n = p.getNumJoints(body, physicsClientId=c)
-        links = np.array([p.getAABB(body, li, physicsClientId=c) for li in range(-1, n)])
-        whole = np.array([links[:, 0].min(axis=0), links[:, 1].max(axis=0)])
-        self._aabb_cache[body] = (links, whole)
-        return links, whole
+        boxes = _BodyBoxes([p.getAABB(body, li, physicsClientId=c) for li in range(-1, n)])
+        self._aabb_cache[body] = boxes
+        return boxes
 
     def _aabbs_within(self, a: int, b: int, dist: float) -> bool:
         """Could any link of ``a`` come within ``dist`` of any link of ``b``? (AABBs grown by ``dist``: a cheap
         test that lets most far-apart pairs skip the exact query.)"""
-        (A, wa), (B, wb) = self._link_aabbs(a), self._link_aabbs(b)
-        if np.any(wa[0] - dist > wb[1]) or np.any(wb[0] - dist > wa[1]):
-            return False
+        ba, bb = self._link_aabbs(a), self._link_aabbs(b)
+        alo, ahi, blo, bhi = ba.lo, ba.hi, bb.lo, bb.hi
+        if (alo[0] - dist > bhi[0] or alo[1] - dist > bhi[1] or alo[2] - dist > bhi[2]
+                or blo[0] - dist > ahi[0] or blo[1] - dist > ahi[1] or blo[2] - dist > ahi[2]):
+            return False  # the unions are apart (two in three calls): no link arrays needed
+        A, B = ba.links(), bb.links()
         lo_ok = A[:, None, 0, :] - dist <= B[None, :, 1, :]
         hi_ok = B[None, :, 0, :] - dist <= A[:, None, 1, :]
         return bool(np.any(np.all(lo_ok & hi_ok, axis=-1)))
