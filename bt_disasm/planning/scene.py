@@ -12,6 +12,7 @@ setup assistant does.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -384,22 +385,38 @@ class PlanningScene:
         self._aabb_cache[body] = boxes
         return boxes
 
-    def _aabbs_within(self, a: int, b: int, dist: float) -> bool:
-        """Could any link of ``a`` come within ``dist`` of any link of ``b``? (AABBs grown by ``dist``: a cheap
-        test that lets most far-apart pairs skip the exact query.)"""
+    def _close_link_pairs(self, a: int, b: int, dist: float) -> list[tuple[int, int]]:
+        """The pairs of links (of ``a``, of ``b``; -1 the base) whose AABBs grown by ``dist`` overlap: the only
+        pairs that can come within ``dist`` (AABBs hold the shapes); [] when none can."""
         ba, bb = self._link_aabbs(a), self._link_aabbs(b)
         alo, ahi, blo, bhi = ba.lo, ba.hi, bb.lo, bb.hi
         if (alo[0] - dist > bhi[0] or alo[1] - dist > bhi[1] or alo[2] - dist > bhi[2]
                 or blo[0] - dist > ahi[0] or blo[1] - dist > ahi[1] or blo[2] - dist > ahi[2]):
-            return False  # the unions are apart (two in three calls): no link arrays needed
+            return []  # the unions are apart (two in three calls): no link arrays needed
         A, B = ba.links(), bb.links()
         lo_ok = A[:, None, 0, :] - dist <= B[None, :, 1, :]
         hi_ok = B[None, :, 0, :] - dist <= A[:, None, 1, :]
-        return bool(np.any(np.all(lo_ok & hi_ok, axis=-1)))
+        ia, ib = np.nonzero(np.all(lo_ok & hi_ok, axis=-1))
+        return list(zip((ia - 1).tolist(), (ib - 1).tolist()))
+
+    def _aabbs_within(self, a: int, b: int, dist: float) -> bool:
+        """Could any link of ``a`` come within ``dist`` of any link of ``b``? (AABBs grown by ``dist``: a cheap
+        test that lets most far-apart pairs skip the exact query.)"""
+        return bool(self._close_link_pairs(a, b, dist))
+
+    def _closest_points(self, a: int, b: int, dist: float, pairs: list[tuple[int, int]]) -> Iterator[tuple]:
+        """``getClosestPoints(a, b, dist)``'s points, asked pair by pair over ``pairs`` only (lazily).
+
+        Why: on two arms the body query asks every pair of links (~0.1 ms); the pairs left out cannot come
+        within ``dist``, and each pair's query is the one the body query makes, so the points are the same."""
+        c = self.client
+        for la, lb in pairs:
+            yield from p.getClosestPoints(a, b, dist, linkIndexA=la, linkIndexB=lb, physicsClientId=c)
 
     def _near(self, a: int, b: int, dist: float) -> bool:
         """Do bodies ``a`` and ``b`` come within ``dist`` of each other?"""
-        return self._aabbs_within(a, b, dist) and bool(p.getClosestPoints(a, b, dist, physicsClientId=self.client))
+        pairs = self._close_link_pairs(a, b, dist)
+        return bool(pairs) and any(True for _ in self._closest_points(a, b, dist, pairs))
 
     def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> bool:
         # PyBullet keeps stale contact points between detections: ask the pair once more.
@@ -408,7 +425,6 @@ class PlanningScene:
     def min_robot_distance(self, qs: dict[str, np.ndarray], margin: float, focus: str | None = None) -> float:
         """Smallest distance between any two robots (with held objects) at ``qs``, capped at ``margin``
         (``focus``: only the pairs that include that robot)."""
-        c = self.client
         for n, q in qs.items():
             self.set_q(n, q)
         names = list(qs)
@@ -421,9 +437,8 @@ class PlanningScene:
                 bb = self._bodies(bname)
                 for x in ba:
                     for y in bb:
-                        if not self._aabbs_within(x, y, best):
-                            continue
-                        for pt in p.getClosestPoints(x, y, best, physicsClientId=c):
+                        pairs = self._close_link_pairs(x, y, best)
+                        for pt in self._closest_points(x, y, best, pairs):  # ``best`` as of now for every pair
                             best = min(best, pt[8])
         return best
 
