@@ -84,6 +84,7 @@ class PlanningScene:
         self.held: dict[str, tuple[int, np.ndarray]] = {}  # robot -> (body, T_tool_obj)
         self._held_touching: dict[str, set[int]] = {}  # robot -> its links the held object may touch
         self._q: dict[str, np.ndarray] = {}
+        self._q_values: dict[str, list[float]] = {}  # self._q as lists (the same floats)
         for name, xyz, yaw, home in robots:
             body, links = load_arm(c, xyz, yaw, self_collision=True)
             self._filter(body, GROUP_ROBOT, GROUP_STATIC | GROUP_ROBOT | GROUP_HELD)
@@ -121,7 +122,7 @@ class PlanningScene:
         return {k for k, n in counts.items() if n > 0.5 * samples}
 
     def _set_joints(self, arm: _Arm, q) -> None:
-        p.resetJointStatesMultiDof(arm.body, _JOINTS, [[float(v)] for v in q], physicsClientId=self.client)
+        p.resetJointStatesMultiDof(arm.body, _JOINTS, [[v] for v in np.asarray(q, dtype=float).tolist()], physicsClientId=self.client)
 
     # ------------------------------------------------------------ world state
     def set_q(self, robot: str, q, force: bool = False) -> None:
@@ -129,11 +130,12 @@ class PlanningScene:
         rests are set for every check of a query: most of the time they have not moved)."""
         arm = self.arms[robot]
         q = np.asarray(q, dtype=float)
-        last = self._q.get(robot)
-        if not force and last is not None and np.array_equal(last, q):
+        values = q.tolist()  # compared as Python floats: np.array_equal costs 2 us, 50 000 times an episode
+        if not force and self._q_values.get(robot) == values:
             return
         self._set_joints(arm, q)
         self._q[robot] = q.copy()
+        self._q_values[robot] = values
         self._aabb_cache.pop(arm.body, None)
         if robot in self.held:
             self._aabb_cache.pop(self.held[robot][0], None)
