@@ -170,6 +170,12 @@ class Episode:
             self.recorder = EpisodeRecorder(opts.rrd, self, recording_id=f"{self.tree_file.stem}-seed{opts.seed}-{uuid.uuid4().hex[:8]}")
 
     def run(self) -> dict:
+        from .gctuning import fewer_collections
+
+        with fewer_collections():  # less CPU in the cyclic collector; nothing the episode computes changes
+            return self._run()
+
+    def _run(self) -> dict:
         w = self.world
         dt = 1.0 / self.cell.tick_hz
         t_wall = time.perf_counter()
