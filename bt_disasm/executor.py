@@ -89,7 +89,9 @@ class Episode:
 
         registry = extended_registry(plugins=opts.plugins)
         root = load_tree(self.tree_file, self.robot_names, registry, overrides=opts.overrides, search_paths=opts.include_paths)
-        self.tree = py_trees.trees.BehaviourTree(root)
+        from .treefile.ticking import LeanBehaviourTree
+
+        self.tree = LeanBehaviourTree(root)  # py_trees' tree, less a per-tick walk that nothing uses
 
         from .sim.camera import RGBDCamera
         from .sim.gripper import VacuumGripper
@@ -168,6 +170,12 @@ class Episode:
             self.recorder = EpisodeRecorder(opts.rrd, self, recording_id=f"{self.tree_file.stem}-seed{opts.seed}-{uuid.uuid4().hex[:8]}")
 
     def run(self) -> dict:
+        from .gctuning import fewer_collections
+
+        with fewer_collections():  # less CPU in the cyclic collector; nothing the episode computes changes
+            return self._run()
+
+    def _run(self) -> dict:
         w = self.world
         dt = 1.0 / self.cell.tick_hz
         t_wall = time.perf_counter()

@@ -12,6 +12,7 @@ setup assistant does.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -54,6 +55,24 @@ def joint_bounds(home_q) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
+class _BodyBoxes:
+    """A body's link AABBs as PyBullet gives them, their union (``lo``, ``hi``: plain floats, compared in
+    Python: numpy costs more than the test on three numbers), and the (L, 2, 3) array, made when first needed."""
+
+    __slots__ = ("boxes", "lo", "hi", "_links")
+
+    def __init__(self, boxes: list) -> None:
+        self.boxes = boxes
+        self.lo = tuple(map(min, zip(*(b[0] for b in boxes))))
+        self.hi = tuple(map(max, zip(*(b[1] for b in boxes))))
+        self._links: np.ndarray | None = None
+
+    def links(self) -> np.ndarray:
+        if self._links is None:
+            self._links = np.array(self.boxes)
+        return self._links
+
+
 class PlanningScene:
     def __init__(self, fixtures: list[Box], robots: list[tuple[str, tuple, float, tuple]], floor_z: float, clearance: float = CLEARANCE_M):
         self.client = c = p.connect(p.DIRECT)
@@ -62,10 +81,11 @@ class PlanningScene:
         self.static_body = create_static_boxes(c, fixtures)
         self._filter(self.static_body, GROUP_STATIC, GROUP_ROBOT | GROUP_HELD)
         self.arms: dict[str, _Arm] = {}
-        self._aabb_cache: dict[int, tuple[np.ndarray, np.ndarray]] = {}  # body -> (link AABBs, whole AABB) while it stays put
+        self._aabb_cache: dict[int, _BodyBoxes] = {}  # body -> its link AABBs while it stays put
         self.held: dict[str, tuple[int, np.ndarray]] = {}  # robot -> (body, T_tool_obj)
         self._held_touching: dict[str, set[int]] = {}  # robot -> its links the held object may touch
         self._q: dict[str, np.ndarray] = {}
+        self._q_values: dict[str, list[float]] = {}  # self._q as lists (the same floats)
         for name, xyz, yaw, home in robots:
             body, links = load_arm(c, xyz, yaw, self_collision=True)
             self._filter(body, GROUP_ROBOT, GROUP_STATIC | GROUP_ROBOT | GROUP_HELD)
@@ -103,7 +123,7 @@ class PlanningScene:
         return {k for k, n in counts.items() if n > 0.5 * samples}
 
     def _set_joints(self, arm: _Arm, q) -> None:
-        p.resetJointStatesMultiDof(arm.body, _JOINTS, [[float(v)] for v in q], physicsClientId=self.client)
+        p.resetJointStatesMultiDof(arm.body, _JOINTS, [[v] for v in np.asarray(q, dtype=float).tolist()], physicsClientId=self.client)
 
     # ------------------------------------------------------------ world state
     def set_q(self, robot: str, q, force: bool = False) -> None:
@@ -111,11 +131,12 @@ class PlanningScene:
         rests are set for every check of a query: most of the time they have not moved)."""
         arm = self.arms[robot]
         q = np.asarray(q, dtype=float)
-        last = self._q.get(robot)
-        if not force and last is not None and np.array_equal(last, q):
+        values = q.tolist()  # compared as Python floats: np.array_equal costs 2 us, 50 000 times an episode
+        if not force and self._q_values.get(robot) == values:
             return
         self._set_joints(arm, q)
         self._q[robot] = q.copy()
+        self._q_values[robot] = values
         self._aabb_cache.pop(arm.body, None)
         if robot in self.held:
             self._aabb_cache.pop(self.held[robot][0], None)
@@ -355,32 +376,50 @@ class PlanningScene:
         self.version += 1
         self._aabb_cache.clear()
 
-    def _link_aabbs(self, body: int) -> tuple[np.ndarray, np.ndarray]:
-        """(L, 2, 3) world AABBs of every link of ``body``, base included, and their union (2, 3); kept until
-        the body moves (set_q, claim, release drop it)."""
+    def _link_aabbs(self, body: int) -> _BodyBoxes:
+        """World AABBs of every link of ``body``, base included, and their union; kept until the body moves
+        (set_q, claim, release drop it)."""
         hit = self._aabb_cache.get(body)
         if hit is not None:
             return hit
         c = self.client
         n = p.getNumJoints(body, physicsClientId=c)
-        links = np.array([p.getAABB(body, li, physicsClientId=c) for li in range(-1, n)])
-        whole = np.array([links[:, 0].min(axis=0), links[:, 1].max(axis=0)])
-        self._aabb_cache[body] = (links, whole)
-        return links, whole
+        boxes = _BodyBoxes([p.getAABB(body, li, physicsClientId=c) for li in range(-1, n)])
+        self._aabb_cache[body] = boxes
+        return boxes
+
+    def _close_link_pairs(self, a: int, b: int, dist: float) -> list[tuple[int, int]]:
+        """The pairs of links (of ``a``, of ``b``; -1 the base) whose AABBs grown by ``dist`` overlap: the only
+        pairs that can come within ``dist`` (AABBs hold the shapes); [] when none can."""
+        ba, bb = self._link_aabbs(a), self._link_aabbs(b)
+        alo, ahi, blo, bhi = ba.lo, ba.hi, bb.lo, bb.hi
+        if (alo[0] - dist > bhi[0] or alo[1] - dist > bhi[1] or alo[2] - dist > bhi[2]
+                or blo[0] - dist > ahi[0] or blo[1] - dist > ahi[1] or blo[2] - dist > ahi[2]):
+            return []  # the unions are apart (two in three calls): no link arrays needed
+        A, B = ba.links(), bb.links()
+        lo_ok = A[:, None, 0, :] - dist <= B[None, :, 1, :]
+        hi_ok = B[None, :, 0, :] - dist <= A[:, None, 1, :]
+        ia, ib = np.nonzero(np.all(lo_ok & hi_ok, axis=-1))
+        return list(zip((ia - 1).tolist(), (ib - 1).tolist()))
 
     def _aabbs_within(self, a: int, b: int, dist: float) -> bool:
         """Could any link of ``a`` come within ``dist`` of any link of ``b``? (AABBs grown by ``dist``: a cheap
         test that lets most far-apart pairs skip the exact query.)"""
-        (A, wa), (B, wb) = self._link_aabbs(a), self._link_aabbs(b)
-        if np.any(wa[0] - dist > wb[1]) or np.any(wb[0] - dist > wa[1]):
-            return False
-        lo_ok = A[:, None, 0, :] - dist <= B[None, :, 1, :]
-        hi_ok = B[None, :, 0, :] - dist <= A[:, None, 1, :]
-        return bool(np.any(np.all(lo_ok & hi_ok, axis=-1)))
+        return bool(self._close_link_pairs(a, b, dist))
+
+    def _closest_points(self, a: int, b: int, dist: float, pairs: list[tuple[int, int]]) -> Iterator[tuple]:
+        """``getClosestPoints(a, b, dist)``'s points, asked pair by pair over ``pairs`` only (lazily).
+
+        Why: on two arms the body query asks every pair of links (~0.1 ms); the pairs left out cannot come
+        within ``dist``, and each pair's query is the one the body query makes, so the points are the same."""
+        c = self.client
+        for la, lb in pairs:
+            yield from p.getClosestPoints(a, b, dist, linkIndexA=la, linkIndexB=lb, physicsClientId=c)
 
     def _near(self, a: int, b: int, dist: float) -> bool:
         """Do bodies ``a`` and ``b`` come within ``dist`` of each other?"""
-        return self._aabbs_within(a, b, dist) and bool(p.getClosestPoints(a, b, dist, physicsClientId=self.client))
+        pairs = self._close_link_pairs(a, b, dist)
+        return bool(pairs) and any(True for _ in self._closest_points(a, b, dist, pairs))
 
     def _confirm(self, a: int, b: int, la: int, lb: int, limit: float) -> bool:
         # PyBullet keeps stale contact points between detections: ask the pair once more.
@@ -389,7 +428,6 @@ class PlanningScene:
     def min_robot_distance(self, qs: dict[str, np.ndarray], margin: float, focus: str | None = None) -> float:
         """Smallest distance between any two robots (with held objects) at ``qs``, capped at ``margin``
         (``focus``: only the pairs that include that robot)."""
-        c = self.client
         for n, q in qs.items():
             self.set_q(n, q)
         names = list(qs)
@@ -402,9 +440,8 @@ class PlanningScene:
                 bb = self._bodies(bname)
                 for x in ba:
                     for y in bb:
-                        if not self._aabbs_within(x, y, best):
-                            continue
-                        for pt in p.getClosestPoints(x, y, best, physicsClientId=c):
+                        pairs = self._close_link_pairs(x, y, best)
+                        for pt in self._closest_points(x, y, best, pairs):  # ``best`` as of now for every pair
                             best = min(best, pt[8])
         return best
 
