@@ -14,6 +14,7 @@ import cv2
 import numpy as np
 
 TOP_BAND_M = 0.004  # points within this of the top surface belong to it
+TOP_PERCENTILE = 98.0  # the top surface's height: this percentile of the mask's heights (a few stray pixels above it)
 MIN_TOP_PIXELS = 12
 MIN_TOP_EXTENT_M = 0.008
 MIN_TOP_FILL = 0.35  # share of its bounding rectangle a top face covers (two side faces seen round a corner: an L)
@@ -74,6 +75,7 @@ def detection_from_mask(
     blocked: np.ndarray | None = None,
     instance_hint: int | None = None,
     box: tuple[int, int, int, int] | None = None,
+    top_percentile: float = TOP_PERCENTILE,
 ) -> Detection | None:
     """A Detection from a boolean mask, or None if no usable top face is visible.
 
@@ -81,6 +83,7 @@ def detection_from_mask(
     flagged ``partial``. One beside anything well above its top face (an arm, a carried object) is also
     ``occluded``: its footprint and grasp point are likely those of the visible part only. ``box`` (x, y, w,
     h), when known, must contain the whole mask; it only saves scanning the rest of the image.
+    ``top_percentile``: which percentile of the mask's heights is taken as its top surface.
     """
     if box is not None:  # (x, y, w, h) that holds every mask pixel: the same pixels, in the same order, sooner
         x, y, bw, bh = box
@@ -91,7 +94,7 @@ def detection_from_mask(
     if len(us) < MIN_TOP_PIXELS:
         return None
     pts = deproject(us.astype(np.float64), vs.astype(np.float64), depth[vs, us].astype(np.float64), K, T_world_cam)
-    z_top = float(np.percentile(pts[:, 2], 98))
+    z_top = float(np.percentile(pts[:, 2], top_percentile))
     # the band around the top height, bounded above too: a few mask pixels on something higher (the edge of a
     # carried object or an arm passing over) must not widen the top face
     top = pts[np.abs(pts[:, 2] - z_top) <= TOP_BAND_M]

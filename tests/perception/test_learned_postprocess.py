@@ -119,3 +119,30 @@ def test_height_prior_drops_faces_below_any_object_of_the_class():
         img = CameraImage(np.zeros((240, 320, 3), np.uint8), depth, seg, seg, K, T, "r", 0.0)
         assert (perc.detection(Instance(5, patch, 0.9), img, None) is not None) == kept, top
         assert perc.detection(Instance(3, patch, 0.9), img, None) is not None  # no limit given for plates
+
+
+def test_a_mask_that_took_in_the_edges_of_screws_on_it_keeps_its_own_top_face():
+    """A cable's predicted mask may take in the edges of the screws on it (1.2 cm higher): the 98th percentile of
+    its heights then lies on those edges, too thin a strip for a face; the second try finds the cable's top."""
+    from bt_disasm.perception.learned import LearnedPerception
+    from bt_disasm.perception.learned.infer import Instance
+    from bt_disasm.sim.camera import CameraImage
+
+    perc = LearnedPerception(threads=1, min_top_width={}, min_top_z={})
+    K = np.array([[600.0, 0, 160], [0, 600.0, 120], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = np.diag([1.0, -1.0, -1.0])  # looking straight down from 1 m: a pixel is about 1.6 mm at the cable
+    T[2, 3] = 1.0
+    depth = np.full((240, 320), 1.0 - 0.01, np.float32)  # the tray floor
+    seg = np.full((240, 320), -1, np.int32)
+    cable = np.zeros((240, 320), bool)
+    cable[110:126, 100:200] = True  # 2.6 cm x 16 cm
+    depth[cable] = 1.0 - 0.058
+    mask = cable.copy()
+    for u in (120, 170):  # the edges of two screw heads, 1.2 cm above the cable, in the mask: 3 % of its pixels
+        depth[116:120, u : u + 6] = 1.0 - 0.070
+    img = CameraImage(np.zeros((240, 320, 3), np.uint8), depth, seg, seg, K, T, "r", 0.0)
+    assert detection_from_mask(mask, depth, K, T, "cable", 0.9, "r") is None  # the first try alone loses the cable
+    det = perc.detection(Instance(2, mask, 0.9), img, None)
+    assert det is not None and abs(det.top_z - 0.058) < 2e-3
+    assert abs(max(det.footprint[2:4]) - 0.16) < 0.01 and abs(min(det.footprint[2:4]) - 0.026) < 0.004

@@ -31,6 +31,7 @@ from .model import SegNet, height_map, make_input
 DEFAULT_WEIGHTS = "models/segnet_rgbd.pt"
 MIN_SEED_PIXELS = 4
 GROW_ITERATIONS = 4  # the boundary band is ~2 px either side of a contact
+SPILL_TOP_PERCENTILE = 80.0  # second try at a top face when the 98th percentile lies on something the mask took in
 # occlusion-aware merging of same-class fragments (see merge_occluded)
 MERGE_HEIGHT_TOL_M = 0.006  # two fragments of one top surface: their top heights agree within this
 OCCLUDER_ABOVE_M = 0.004  # a pixel this far above a surface lies in front of it (nearer the camera)
@@ -414,6 +415,10 @@ class LearnedPerception:
         class has (``min_top_z``: the bare tray floor is no leaf cell)."""
         cls = self.classes[inst.class_index]
         det = detection_from_mask(inst.mask, image.depth_m, image.K, image.T_world_cam, cls, inst.score, image.robot, blocked, box=inst.bounds())
+        if det is None:  # the mask may have taken in the edge of what lies on the object (a screw on a cable, a
+            # cable on a module): its top is then that object's, a strip too thin to pass; try the object's own top
+            det = detection_from_mask(inst.mask, image.depth_m, image.K, image.T_world_cam, cls, inst.score, image.robot, blocked,
+                                      box=inst.bounds(), top_percentile=SPILL_TOP_PERCENTILE)
         if det is not None and min(det.footprint[2], det.footprint[3]) < self.min_top_width.get(cls, 0.0):
             return None
         if det is not None and det.top_z < self.min_top_z.get(cls, -np.inf):
