@@ -146,3 +146,21 @@ def test_a_mask_that_took_in_the_edges_of_screws_on_it_keeps_its_own_top_face():
     det = perc.detection(Instance(2, mask, 0.9), img, None)
     assert det is not None and abs(det.top_z - 0.058) < 2e-3
     assert abs(max(det.footprint[2:4]) - 0.16) < 0.01 and abs(min(det.footprint[2:4]) - 0.026) < 0.004
+
+
+def test_round_heads_joined_by_a_thin_neck_are_split():
+    """Three screws on a short cable lie a pixel or two apart; a neck one or two pixels wide does not join them
+    (screws only: a leaf cell's mask with a notch stays one)."""
+    cls, bnd, z, _ = _scene()
+    yy, xx = np.mgrid[:60, :80]
+    for cx in (20, 31, 42):  # heads of 9 px, 2 px apart ...
+        cls[(yy - 30) ** 2 + (xx - cx) ** 2 <= 4.5**2] = 2
+    cls[29:31, 20:43] = 2  # ... joined by a 2-px neck the net took for screw
+    inst = instances_from_output(cls, bnd)
+    assert [i.class_index for i in inst] == [1, 1, 1]
+    assert sum(int(i.mask.sum()) for i in inst) == int((cls == 2).sum())  # every pixel given back to a head
+    cls[cls == 2] = CELL
+    assert len(instances_from_output(cls, bnd)) == 1
+    single, _, _, _ = _scene()
+    single[(yy - 30) ** 2 + (xx - 30) ** 2 <= 4.5**2] = 2
+    assert len(instances_from_output(single, bnd)) == 1

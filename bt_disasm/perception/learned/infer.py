@@ -39,6 +39,8 @@ MERGE_MAX_UNEXPLAINED = 0.03  # share of the fragments' joint hull that may be n
 # one face, one object (see absorb_continuations)
 SAME_FACE_M = 0.002  # two regions' top heights within this and touching: one continuous face
 CONTINUATION_SHARE = 0.3  # of a region's outline that runs on into the larger face
+# round heads that may lie a pixel or two apart (three screws on a short cable): a thin neck does not join them
+NECK_SPLIT_CLASSES = frozenset({CLASSES.index("screw")})
 
 
 @dataclass
@@ -125,6 +127,8 @@ def instances_from_output(
         sl = (slice(y0, y1), slice(x0, x1))
         m = mask[sl]
         seeds = m & (~boundary[sl]).astype(np.uint8)
+        if int(c) - 1 in NECK_SPLIT_CLASSES:
+            seeds = split_necks(seeds)
         n, lab, stats, _ = cv2.connectedComponentsWithStats(seeds, connectivity=4)
         keep = np.zeros(n, np.int32)
         k = 0
@@ -162,6 +166,37 @@ def instances_from_output(
             out.append(Instance(int(c) - 1, full, score, (bx0, by0, bx1 - bx0, by1 - by0)))
     if height is not None and len(out) > 1:
         out = absorb_continuations(out, height, occluder)
+    return out
+
+
+def split_necks(seeds: np.ndarray) -> np.ndarray:
+    """``seeds`` (uint8 0/1) with each connected part that an erosion by one pixel (failing that, by two) splits
+    into two or more parts of ``MIN_SEED_PIXELS`` or more replaced by those parts (the eroded pixels come back in
+    the growing step).
+
+    Why: three screws on a short cable lie a pixel or two apart in the image; the net marks the same-class
+    boundary at half resolution and can miss so narrow a gap, leaving round heads joined by a neck a few pixels
+    wide, which the erosion cuts. A part that erosion leaves whole, or shrinks to one part or none, stays as it was."""
+    n, lab = cv2.connectedComponents(seeds, connectivity=4)
+    out = seeds.copy()
+    done = np.zeros(n, bool)
+    done[0] = True
+    for r in (1, 2):
+        eroded = cv2.erode(seeds, np.ones((2 * r + 1, 2 * r + 1), np.uint8))
+        ne, elab, estats, _ = cv2.connectedComponentsWithStats(eroded, connectivity=4)
+        big = np.nonzero(estats[1:, cv2.CC_STAT_AREA] >= MIN_SEED_PIXELS)[0] + 1
+        if len(big) < 2:
+            continue
+        parent = np.zeros(ne, np.int64)  # the part each eroded piece lies in (an eroded pixel lies inside it)
+        ys, xs = np.nonzero(eroded)
+        parent[elab[ys, xs]] = lab[ys, xs]
+        pieces = np.bincount(parent[big], minlength=n)
+        split = np.nonzero((pieces >= 2) & ~done)[0]
+        if len(split) == 0:
+            continue
+        out[np.isin(lab, split)] = 0
+        out[np.isin(elab, big[np.isin(parent[big], split)])] = 1
+        done[split] = True
     return out
 
 
