@@ -134,6 +134,13 @@ class FaultRuntime:
         x, y = tool[2, :2]
         return not sv.pack.over_tray(x, y, -TRAY_INSET_M)
 
+    def _spans_tray(self, obj: str) -> bool:
+        """Is the object at least as large as the tray's inside both ways (a cover)? It cannot fall in."""
+        fx, fy = sorted(self.sv.world.objects[obj].spec.footprint, reverse=True)
+        t = self.sv.pack.tray
+        ix, iy = sorted((t.outer[0] - 2 * t.wall, t.outer[1] - 2 * t.wall), reverse=True)
+        return fx >= ix and fy >= iy
+
     def _over_pack(self, obj: str) -> bool:
         pos, _ = self.sv.world.object_pose(obj)
         return bool(self.sv.pack.over_tray(pos[0], pos[1]))
@@ -198,14 +205,15 @@ class FaultRuntime:
         # it takes no new work from now, but the motion it has committed runs to its end (a stop in mid-motion
         # would break the plans the others timed against that motion: they would drive into an arm that is no
         # longer where it said it would be). What it holds falls where it is, with this fault model's rule for
-        # slips: over the pack it falls only where it lands flat on clear floor; where it would land on the pack
-        # (tilted on a stack, where no cup can take it again) the vacuum keeps it and the robot withdraws with it
+        # slips: over the pack it falls only where it lands flat (on clear floor, or a cover on the tray's walls); where it
+        # would land on the pack (tilted on a stack, where no cup can take it again) the vacuum keeps it
         held = sv.grippers[robot].held
         dropped = None
         if held is not None and self._over_pack(held):
             pos, _ = sv.world.object_pose(held)
-            bottom = pos[2] - max(sv.world.objects[held].spec.size) / 2
-            if self._floor_below(held, bottom):
+            if self._spans_tray(held):
+                dropped = self._drop_held(robot, now)  # as large as the tray's inside (a cover): it lands on the walls
+            elif self._floor_below(held, pos[2] - sv.world.objects[held].spec.half_height):
                 dropped = self._drop_held(robot, now, onto_floor=True)
             else:
                 self.kept_by_down[robot] = held
