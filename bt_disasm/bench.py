@@ -79,7 +79,7 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "planner": r["planner"],
         "charge_compute": charge_compute,
         "compute_charged_s": r.get("compute_charged_s"),
-        "objects": [{k: o[k] for k in ("name", "robot", "t_start", "t_drop", "removal_time_s", "path_length_m", "in_correct_bin")} for o in r["objects"]],
+        "objects": [{k: o[k] for k in ("name", "robot", "t_start", "t_drop", "removal_time_s", "path_length_m", "in_correct_bin", "bin", "reason", "held_by")} for o in r["objects"]],
         "path_m": {n: v["path_length_m"] for n, v in r["robots"].items()},
         "activity": r.get("activity"),
         "wall_breakdown_s": r.get("wall_breakdown_s"),

@@ -43,6 +43,9 @@ def test_a_short_soak_writes_its_summary(tmp_path, capsys):
     assert data["summary"][FAULTY]["removed_pct"] == 100.0 and data["summary"][FAULTY]["collisions"] == 0
     assert data["summary"][FAULTY]["makespan_penalty"] >= 1.0
     assert "makespan median" in capsys.readouterr().out
+    # each episode's objects keep where they ended and why not in their bin (None: they are)
+    objects = [o for r in data["runs"] for o in r["objects"]]
+    assert objects and all(o["bin"] is not None and o["reason"] is None and o["held_by"] is None for o in objects)
 
 
 def test_soak_refuses_bad_input(capsys):
