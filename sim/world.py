@@ -315,8 +315,9 @@ class World:
             self.time = t
             self.steps += 1
             self._settle()
-            for g in list(self.guards.values()):
-                g.check(self)
+            if self.guards:  # a guarded approach is under way (checked at every physics step)
+                for g in list(self.guards.values()):
+                    g.check(self)
             if self.on_physics_step is not None:
                 self.on_physics_step(self)
 

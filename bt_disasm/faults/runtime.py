@@ -6,8 +6,8 @@
   its way out of the pack (it falls where it is, and the world model marks it lost until a look finds it
   again), and takes a robot out of service at its time (it takes no new work, its claims,
   zones and pick corridor are given back, the motion it committed runs to its end, and the coordinator never
-  asks it to yield again). What it holds falls only where a slip may (flat on clear floor) or outside the tray;
-  where it would land on the pack the cup keeps it.
+  asks it to yield again). What it holds falls only where a slip may (flat on clear floor), onto the tray's walls
+  (a cover) or outside the tray; where it would land on the pack the cup keeps it.
 - ``FaultRuntime.report`` fills in each fault's outcome from ground truth at the end.
 
 Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
@@ -141,10 +141,6 @@ class FaultRuntime:
         ix, iy = sorted((t.outer[0] - 2 * t.wall, t.outer[1] - 2 * t.wall), reverse=True)
         return fx >= ix and fy >= iy
 
-    def _over_pack(self, obj: str) -> bool:
-        pos, _ = self.sv.world.object_pose(obj)
-        return bool(self.sv.pack.over_tray(pos[0], pos[1]))
-
     def _floor_below(self, obj: str, bottom: float) -> bool:
         """Nothing but the tray's floor under the held object's footprint: it would land flat, where a look can
         find it and a cup take it again (this fault model's rule; landing at a tilt on the pack is another fault)."""
@@ -209,16 +205,14 @@ class FaultRuntime:
         # would land on the pack (tilted on a stack, where no cup can take it again) the vacuum keeps it
         held = sv.grippers[robot].held
         dropped = None
-        if held is not None and self._over_pack(held):
+        if held is not None:
             pos, _ = sv.world.object_pose(held)
-            if self._spans_tray(held):
-                dropped = self._drop_held(robot, now)  # as large as the tray's inside (a cover): it lands on the walls
+            if not sv.pack.over_tray(pos[0], pos[1]) or self._spans_tray(held):
+                dropped = self._drop_held(robot, now)  # outside the tray, or a cover: it lands on the tray's walls
             elif self._floor_below(held, pos[2] - sv.world.objects[held].spec.half_height):
                 dropped = self._drop_held(robot, now, onto_floor=True)
             else:
                 self.kept_by_down[robot] = held
-        elif held is not None:
-            dropped = self._drop_held(robot, now)
         sv.reservations.release_claims(robot, now)
         sv.reservations.release_zones(robot, now, at_home=True)
         sv.motion.scene.release(robot)
