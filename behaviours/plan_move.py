@@ -82,7 +82,7 @@ class PlanMove(DisasmBehaviour):
             if blocked and e.blockers:
                 self.coordinator.blocked(self.robot, e.blockers, self._what(), "rest pose or claimed corridor", self.now)
             if goal == "pregrasp":
-                self.coordinator.hold_off(self.robot, self.get_input("target"), self.now, blocked)
+                self.coordinator.hold_off(self.robot, self.get_input("target"), self.now, blocked, e.blockers if blocked else frozenset())
             elif goal == "park":
                 self.coordinator.cancel_yield(self.robot, self.now, str(e))
 

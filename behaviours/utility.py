@@ -7,7 +7,7 @@ from __future__ import annotations
 import py_trees
 from py_trees.ports import PortInformation
 
-from bt_disasm.faults.runtime import live_robot_can_take
+from bt_disasm.faults.runtime import live_work
 
 from .base import ROBOT_PORT, DisasmBehaviour
 
@@ -64,7 +64,7 @@ class WorkRemains(DisasmBehaviour):
         unfinished = self.objects.unfinished()
         if unfinished and sv.faults is not None and sv.faults.down:
             # what only robots that are down could take is no work for anyone
-            unfinished = [t for t in unfinished if live_robot_can_take(sv, t, self.params.reach_fraction)]
+            unfinished = live_work(sv, self.objects, unfinished, self.params.reach_fraction)
         if unfinished or self.objects.missing:  # missing: fell off a gripper, not found again yet
             return py_trees.common.Status.SUCCESS
         now = sv.world.time

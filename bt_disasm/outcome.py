@@ -39,12 +39,14 @@ def blockers(pack: PackConfig, name: str, gone: set[str]) -> list[str]:
 
 
 def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping], *, removed: Mapping[str, bool],
-                   held: Mapping[str, str], end: str, downed: Iterable[str] = ()) -> dict[str, str | None]:
+                   held: Mapping[str, str], end: str, downed: Iterable[str] = (),
+                   in_way_of_down: Iterable[str] = ()) -> dict[str, str | None]:
     """``{object: reason}`` with None for an object in its right bin; ``held`` maps object -> robot holding it,
-    ``downed`` the robots that are out of the run (faults), ``end`` one of the END_* values."""
+    ``downed`` the robots that are out of the run (faults), ``in_way_of_down`` the objects the robots still up
+    left because only downed robots stand in their way, ``end`` one of the END_* values."""
     from .config import reach_report
 
-    downed = set(downed)
+    downed, in_way_of_down = set(downed), set(in_way_of_down)
     reach = reach_report(cell, pack, cell.coordination.reach_fraction)
     gone = {n for n, r in removed.items() if r} | set(held)
     out: dict[str, str | None] = {}
@@ -62,7 +64,7 @@ def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping
             out[name] = "no bin"
         elif not any(cell.has_bin(r, cls) for r in reach[name]):
             out[name] = "unreachable"
-        elif all(r in downed for r in reach[name] if cell.has_bin(r, cls)):
+        elif all(r in downed for r in reach[name] if cell.has_bin(r, cls)) or name in in_way_of_down:
             out[name] = "robot down"
         elif blockers(pack, name, gone):
             out[name] = "covered"

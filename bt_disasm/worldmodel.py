@@ -111,10 +111,11 @@ class WorldModel:
 
     def covered(self, track: Track) -> bool:
         """Another active track lies on top of this one (screws on cables, cables on the module)."""
-        for o in self.active():
-            if o.id != track.id and o.top_z > track.top_z + 0.002 and footprint_overlap(o, track) > 0.02:
-                return True
-        return False
+        return bool(self.covering(track))
+
+    def covering(self, track: Track) -> list[Track]:
+        """The active tracks that lie on top of this one."""
+        return [o for o in self.active() if o.id != track.id and o.top_z > track.top_z + 0.002 and footprint_overlap(o, track) > 0.02]
 
     # ---------------------------------------------------------------- updates
     def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None) -> list[Track]:

@@ -38,7 +38,7 @@ trees:
                           memory: true
                           children:
                             - WaitSim: {name: pause, seconds: 0.5}
-                            - PlanMove: {name: withdraw_home, robot: "{robot}", goal: home, escape: true}
+                            - PlanMove: {name: withdraw_to_park, robot: "{robot}", goal: park, escape: true}
         - Inverter:
             name: until_no_work
             child:

@@ -136,6 +136,8 @@ def rank_candidates(
             continue
         if holdoffs.is_unreachable(me.name, t.id, now):
             continue  # this robot just failed to reach it: try the next best one
+        if holdoffs.is_held_by_down(me.name, t.id):
+            continue  # only robots that went down stand in its way
         if not include_blocked and holdoffs.is_blocked(me.name, t.id, now):
             continue  # other robots are in the way: try another one meanwhile
         if t.occluded or t.stale:

@@ -2,6 +2,8 @@
 
 Why two kinds: ``blocked`` (only other robots were in the way) is still work in sight, so the robot waits where it
 is; ``unreachable`` (no way at all from here) is not. Expired entries are dropped as new ones come in.
+A third kind has no expiry: ``by_down``, a target only robots that went down for good stand in the way of. It
+lasts while they stand where they are (``moved`` ends it when one of them moves again).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from dataclasses import dataclass, field
 class HoldOffs:
     blocked: dict[tuple[str, int], float] = field(default_factory=dict)  # (robot, track id) -> until (sim time)
     unreachable: dict[tuple[str, int], float] = field(default_factory=dict)
+    by_down: dict[tuple[str, int], frozenset[str]] = field(default_factory=dict)  # (robot, track id) -> the downed robots in the way
 
     def hold_off(self, robot: str, track_id: int, until: float, now: float, blocked: bool) -> None:
         for table in (self.unreachable, self.blocked):
@@ -26,6 +29,20 @@ class HoldOffs:
 
     def is_unreachable(self, robot: str, track_id: int, now: float) -> bool:
         return self.unreachable.get((robot, track_id), -math.inf) > now
+
+    def hold_for_good(self, robot: str, track_id: int, down_blockers: frozenset[str]) -> None:
+        self.by_down[(robot, track_id)] = frozenset(down_blockers)
+
+    def is_held_by_down(self, robot: str, track_id: int) -> bool:
+        return (robot, track_id) in self.by_down
+
+    def moved(self, robots: set[str]) -> list[tuple[str, int]]:
+        """``robots`` (down) moved again: what only they stood in the way of may be free now. Returns the
+        hold-offs that ended."""
+        ended = [k for k, b in self.by_down.items() if b & robots]
+        for k in ended:
+            del self.by_down[k]
+        return ended
 
     def next_expiry(self, robot: str, now: float) -> float:
         """When the soonest of ``robot``'s hold-offs runs out (inf: none is running)."""

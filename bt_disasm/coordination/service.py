@@ -40,6 +40,7 @@ class Coordinator:
     rest_since: dict[str, float] = field(default_factory=dict)  # robot -> since when it has stood still
     history: list[tuple[float, str]] = field(default_factory=list)  # (time, what was decided), for the log
     down: set[str] = field(default_factory=set)  # robots stopped for good (an injected fault): they cannot yield
+    fixed: set[str] = field(default_factory=set)  # down robots that stand still and wait on nobody: obstacles for now
 
     def __post_init__(self) -> None:
         if self.watchdog is None:
@@ -60,10 +61,22 @@ class Coordinator:
     def grasped(self, robot: str) -> None:
         self.grasps[robot] = self.grasps.get(robot, 0) + 1
 
-    def hold_off(self, robot: str, track_id: int, now: float, blocked: bool) -> None:
-        """Leave ``track_id`` alone for the blocked or the unreachable hold-off."""
+    def hold_off(self, robot: str, track_id: int, now: float, blocked: bool, blockers: frozenset[str] = frozenset()) -> None:
+        """Leave ``track_id`` alone for the blocked or the unreachable hold-off; when only robots that are down
+        and stand still (``blockers``) are in the way, for as long as they stand there: nobody will move them
+        out of the way, so waiting for them would wait forever."""
+        if blocked and blockers and set(blockers) <= self.fixed:
+            if not self.holdoffs.is_held_by_down(robot, track_id):
+                self.history.append((now, f"{robot} leaves #{track_id}: only {', '.join(sorted(blockers))} (down) stand in the way"))
+            self.holdoffs.hold_for_good(robot, track_id, frozenset(blockers))
+            return
         secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
         self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked)
+
+    def left_to_down(self, track_id: int, takers: list[str]) -> bool:
+        """Has every robot of ``takers`` (the live robots that could take the track) left it because only
+        downed robots stand in its way? Then it is nobody's work."""
+        return bool(takers) and all(self.holdoffs.is_held_by_down(r, track_id) for r in takers)
 
     # ------------------------------------------------------------ polls from behaviours
     def yield_order(self, robot: str) -> YieldOrder | None:
@@ -103,6 +116,10 @@ class Coordinator:
         # a robot counts as at rest for the graph once it has stood still the bound: one that pauses for a
         # drop or a look between moves goes on by itself
         settled = {r for r, t in self.rest_since.items() if now - t >= p.yield_after_s}
+        moving_down = self.down - at_rest
+        if moving_down and self.holdoffs.moved(moving_down):
+            said.append(f"{', '.join(sorted(moving_down))} (down) moved: what only they stood in the way of is tried again")
+        self.fixed = {r for r in self.down if r in settled and not self.graph.waiting(r)}
         stale_after = p.blocked_hold_s + p.idle_poll_s + 1.0
         for waiter in [w for w, t in self.refreshed.items() if now - t > stale_after]:
             self.graph.clear(waiter)

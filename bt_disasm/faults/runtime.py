@@ -63,15 +63,20 @@ class FaultyPerception:
         return out
 
     def _object_at(self, point: np.ndarray) -> str | None:
-        """The object a detection belongs to (ground truth, for the fault log only)."""
-        best, best_d = None, 0.1
-        for name, o in self.world.objects.items():
-            if o.removed:
-                continue
-            d = float(np.linalg.norm(self.world.object_pose(name)[0][:2] - point[:2]))
-            if d < best_d:
-                best, best_d = name, d
-        return best
+        return object_at(self.world, point)
+
+
+def object_at(world: Any, point: np.ndarray, object_class: str | None = None) -> str | None:
+    """The object (not removed, of ``object_class`` if given) nearest a detection or track within 10 cm:
+    ground truth, for the fault log and the report only."""
+    best, best_d = None, 0.1
+    for name, o in world.objects.items():
+        if o.removed or (object_class is not None and o.spec.object_class != object_class):
+            continue
+        d = float(np.linalg.norm(world.object_pose(name)[0][:2] - point[:2]))
+        if d < best_d:
+            best, best_d = name, d
+    return best
 
 
 class FaultRuntime:
@@ -96,6 +101,19 @@ class FaultRuntime:
             m.misses_to_lose = max(m.misses_to_lose, min(10, math.ceil(math.log(1e-3) / math.log(injector.spec.detect)) if injector.spec.detect < 1 else 10))
         services.perception = FaultyPerception(services.perception, injector, services.world, m.ws_min, m.ws_max)
         return cls(services, injector, dt)
+
+    def left_to_down(self) -> list[str]:
+        """The objects the robots still up have left because only downed robots stand in their way (ground
+        truth behind the tracks, for the report)."""
+        sv = self.sv
+        reach = sv.cell.coordination.reach_fraction
+        out = []
+        for tr in sv.model.active():
+            if sv.coordinator.left_to_down(tr.id, live_takers(sv, tr, reach)):
+                name = object_at(sv.world, tr.grasp_point, tr.object_class)
+                if name is not None and name not in out:
+                    out.append(name)
+        return out
 
     # ------------------------------------------------------------------ every tick
     def before_tick(self) -> None:
@@ -228,30 +246,38 @@ class FaultRuntime:
         """The report's ``faults`` block; ``in_right_bin(name) -> bool`` is ground truth at the end."""
         inj, sv = self.injector, self.sv
         # what no robot still up could take, and was not done before its robot went down
-        left = [n for n in only_down_can_take(sv.cell, sv.pack, set(inj.down)) if not in_right_bin(n)]
-        left += [n for n in self.kept_by_down.values() if n not in left and not in_right_bin(n)]  # on a down robot's cup
+        only_down = [n for n in only_down_can_take(sv.cell, sv.pack, set(inj.down)) if not in_right_bin(n)]
+        only_down += [n for n in self.kept_by_down.values() if n not in only_down and not in_right_bin(n)]  # on a down robot's cup
+        blocked = [n for n in self.left_to_down() if n not in only_down and not in_right_bin(n)]  # a downed robot is in the way
+        under = [n for n in covered_by(sv.pack, only_down + blocked) if n not in only_down + blocked and not in_right_bin(n)]
+        left = only_down + blocked + under
+        down = ", ".join(sorted(inj.down))
         for f in inj.injected:
             if f.kind == "robot_down":
-                live_work = [o.name for o in sv.pack.objects if o.name not in left]
-                missed = [n for n in live_work if not in_right_bin(n)]
+                missed = [o.name for o in sv.pack.objects if o.name not in left and not in_right_bin(o.name)]
                 f.outcome = "recovered" if not missed else "not recovered"
                 extra = []
-                if left:
-                    extra.append(f"only {', '.join(sorted(inj.down))} could take {', '.join(left)}")
+                if only_down:
+                    extra.append(f"only {down} could take {', '.join(only_down)}")
+                if blocked:
+                    extra.append(f"{down} (down) stood in the way of {', '.join(blocked)}")
+                if under:
+                    extra.append(f"under those: {', '.join(under)}")
                 if missed:
                     extra.append(f"the others did not finish {', '.join(missed)}")
                 if extra:
                     f.detail = f.detail.split("; ")[0] + "; " + "; ".join(extra)
             else:
                 f.outcome = "recovered" if f.object is not None and in_right_bin(f.object) else "not recovered"
-        return faults_block(inj, left, [n for n in self.dropped_outside if not in_right_bin(n)])
+        return faults_block(inj, only_down, [n for n in self.dropped_outside if not in_right_bin(n)], blocked, under)
 
 
-def faults_block(injector: FaultInjector | None, left: list[str] | None = None, dropped: list[str] | None = None) -> dict:
+def faults_block(injector: FaultInjector | None, left: list[str] | None = None, dropped: list[str] | None = None,
+                 blocked: list[str] | None = None, under: list[str] | None = None) -> dict:
     """The report's ``faults`` entry (the same keys with no faults injected)."""
     if injector is None:
-        return {"spec": None, "injected": [], "summary": {}, "robots_down": {}, "only_down_robots_can_take": [], "dropped_outside_tray": [],
-                "noisy_detections": 0}
+        return {"spec": None, "injected": [], "summary": {}, "robots_down": {}, "only_down_robots_can_take": [],
+                "blocked_by_down_robots": [], "under_what_down_robots_left": [], "dropped_outside_tray": [], "noisy_detections": 0}
     return {
         "spec": injector.spec.describe(),
         "seed": injector.spec.seed if injector.spec.seed is not None else injector.seed,
@@ -259,9 +285,28 @@ def faults_block(injector: FaultInjector | None, left: list[str] | None = None, 
         "summary": injector.summary(),
         "robots_down": {r: round(t, 3) for r, t in injector.down.items()},
         "only_down_robots_can_take": list(left or []),  # objects no robot still up can reach with a bin of its own
+        "blocked_by_down_robots": list(blocked or []),  # objects the others left: only downed robots stand in their way
+        "under_what_down_robots_left": list(under or []),  # what lies under (or is fastened by) those two kinds
         "dropped_outside_tray": list(dropped or []),  # dropped by a robot going down where no camera looks
         "noisy_detections": injector.noisy_detections,
     }
+
+
+def covered_by(pack: PackConfig, names: list[str]) -> list[str]:
+    """What ``names`` cover or fasten, directly or through others (the pack file's covers/holds)."""
+    by_name = {o.name: o for o in pack.objects}
+    out: list[str] = []
+    todo = list(names)
+    while todo:
+        o = by_name.get(todo.pop())
+        if o is None:
+            continue
+        under = [x.name for x in pack.objects if x.name != o.name] if "*" in o.covers else [*o.covers, *o.holds]
+        for n in under:
+            if n not in out and n not in names:
+                out.append(n)
+                todo.append(n)
+    return out
 
 
 def only_down_can_take(cell: CellConfig, pack: PackConfig, down: set[str], fraction: float = 0.85) -> list[str]:
@@ -277,12 +322,13 @@ def only_down_can_take(cell: CellConfig, pack: PackConfig, down: set[str], fract
     return out
 
 
-def live_robot_can_take(sv: Services, track: Track, reach_fraction: float) -> bool:
-    """Can some robot that is not down reach ``track`` and put it in a bin of its own? (Not what is on the cup
-    of a robot that went down.)"""
+def live_takers(sv: Services, track: Track, reach_fraction: float) -> list[str]:
+    """The robots that are not down and could reach ``track`` and put it in a bin of their own (none for what
+    is on the cup of a robot that went down)."""
     inj = sv.faults
     if inj is not None and track.state == TrackState.GRASPED and track.owner is not None and inj.is_down(track.owner):
-        return False
+        return []
+    out = []
     for rc in sv.cell.robots:
         if inj is not None and inj.is_down(rc.name):
             continue
@@ -290,8 +336,54 @@ def live_robot_can_take(sv: Services, track: Track, reach_fraction: float) -> bo
             continue
         x, y, z = rc.base_xyz
         if np.linalg.norm(track.grasp_point - np.array([x, y, z + SHOULDER_Z_M])) <= reach_fraction * UR10_REACH_M:
-            return True
-    return False
+            out.append(rc.name)
+    return out
+
+
+def live_robot_can_take(sv: Services, track: Track, reach_fraction: float) -> bool:
+    """Is ``track`` still work for the robots that are up? Not if none can reach it with a bin of its own, nor
+    if every one that could has left it because only downed robots stand in its way."""
+    takers = live_takers(sv, track, reach_fraction)
+    return bool(takers) and not sv.coordinator.left_to_down(track.id, takers)
+
+
+def live_work(sv: Services, model: Any, tracks: list[Track], reach_fraction: float) -> list[Track]:
+    """Those of ``tracks`` that are still work for the robots that are up: not what only downed robots can take
+    or stand in the way of, nor what lies only under such tracks (nobody will lift those off it): on top of it,
+    or, for a track seen only in part past something higher, beside it within the camera's parallax."""
+    work = [t for t in tracks if live_robot_can_take(sv, t, reach_fraction)]
+    gone = {t.id for t in tracks} - {t.id for t in work}
+    cam = sv.cell.camera
+    tan_view = math.hypot(cam.width, cam.height) / 2 / cam.fy  # the widest ray of the camera's view
+    changed = bool(gone)
+    while changed:
+        changed = False
+        for t in list(work):
+            over = model.covering(t) + (hidden_behind(t, model.active(), tan_view) if t.occluded else [])
+            if over and all(o.id in gone for o in over):
+                work.remove(t)
+                gone.add(t.id)
+                changed = True
+    return work
+
+
+def hidden_behind(track: Track, others: list[Track], tan_view: float) -> list[Track]:
+    """The tracks higher than ``track`` that may hide the rest of it from a camera looking down: their
+    footprints come within the parallax of the height between them (a ray past a top edge ``dz`` higher reaches
+    ``track``'s top up to ``dz * tan_view`` farther out)."""
+    from bt_disasm.planning.parking import dist_to_polygon
+
+    mine = track.corners()
+    out = []
+    for o in others:
+        dz = o.top_z - track.top_z
+        if o.id == track.id or dz <= 0.002:
+            continue
+        theirs = o.corners()
+        gap = min(min(dist_to_polygon(c, theirs) for c in mine), min(dist_to_polygon(c, mine) for c in theirs))
+        if gap <= dz * tan_view:
+            out.append(o)
+    return out
 
 
 def build_faults(cell: CellConfig, override_text: str | None, seed: int) -> FaultInjector | None:

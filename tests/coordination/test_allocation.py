@@ -80,3 +80,11 @@ def test_policies_are_named_and_tuned_by_the_parameter_set():
     assert isinstance(policy_named("class", p), ClassPrecedence)
     with pytest.raises(ValueError, match="class, physical"):
         policy_named("bogus", p)
+
+
+def test_a_target_left_to_a_downed_robot_is_no_candidate():
+    h = HoldOffs()
+    h.hold_for_good("left", 1, frozenset({"right"}))
+    tracks = [_track(1, "leaf_cell", -0.2), _track(2, "leaf_cell", 0.0)]
+    assert _rank(tracks, holdoffs=h, now=1e6) == [2]  # it has no expiry
+    assert _rank(tracks, me=RIGHT, others=(LEFT,), holdoffs=h) == [2, 1]  # another robot may still try it

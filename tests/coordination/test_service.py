@@ -71,3 +71,49 @@ def test_waits_nobody_reports_again_are_dropped():
     p = co.params
     co.update(p.blocked_hold_s + p.idle_poll_s + 1.5, set(), set(), 0)
     assert co.graph.all_edges() == []
+
+
+def _one_down() -> Coordinator:
+    """ur10_1 went down and stands still; ur10_2 waits on it for track 7."""
+    co = Coordinator(CoordinationParams(yield_after_s=1.0, stall_s=10.0), ROBOTS)
+    co.robot_down("ur10_1", 0.0)
+    co.update(0.0, set(ROBOTS), set(ROBOTS), 0)
+    co.update(1.5, set(ROBOTS), set(ROBOTS), 0)  # it has stood still the bound and waits on nobody
+    co.blocked("ur10_2", {"ur10_1"}, "pregrasp (battery_top#7)", "rest pose", 1.5)
+    return co
+
+
+def test_a_target_only_a_downed_robot_stands_in_the_way_of_is_left_for_good():
+    co = _one_down()
+    co.hold_off("ur10_2", 7, 1.5, blocked=True, blockers=frozenset({"ur10_1"}))
+    assert co.holdoffs.is_held_by_down("ur10_2", 7)
+    assert co.left_to_down(7, ["ur10_2"])
+    assert not co.left_to_down(7, ["ur10_2", "ur10_3"])  # a third robot that has not tried still may
+    assert not co.left_to_down(7, [])  # nobody could take it anyway: that is another reason
+    co.update(100.0, set(ROBOTS), set(ROBOTS), 0)
+    assert co.left_to_down(7, ["ur10_2"])  # no expiry while the downed robot stands where it is
+    assert co.yield_order("ur10_1") is None  # a downed robot is never told to yield
+
+
+def test_a_downed_robot_that_moves_again_frees_what_it_stood_in_the_way_of():
+    co = _one_down()
+    co.hold_off("ur10_2", 7, 1.5, blocked=True, blockers=frozenset({"ur10_1"}))
+    said = co.update(2.0, {"ur10_2"}, set(ROBOTS), 0)  # ur10_1 moves (its withdrawal)
+    assert not co.holdoffs.is_held_by_down("ur10_2", 7) and any("moved" in s for s in said)
+
+
+def test_a_live_robot_in_the_way_keeps_the_hold_off_short():
+    co = _one_down()
+    co.hold_off("ur10_2", 7, 1.5, blocked=True, blockers=frozenset({"ur10_1", "ur10_3"}))
+    assert not co.holdoffs.is_held_by_down("ur10_2", 7) and co.holdoffs.is_blocked("ur10_2", 7, 1.6)
+
+
+def test_a_downed_robot_still_waiting_for_its_way_out_is_no_fixed_obstacle():
+    co = Coordinator(CoordinationParams(yield_after_s=1.0, stall_s=10.0), ROBOTS)
+    co.robot_down("ur10_1", 0.0)
+    co.blocked("ur10_1", {"ur10_2"}, "park", "rest pose", 0.0)  # its withdrawal waits on ur10_2
+    co.update(0.0, set(ROBOTS), set(ROBOTS), 0)
+    co.update(1.5, set(ROBOTS), set(ROBOTS), 0)
+    co.hold_off("ur10_2", 7, 1.5, blocked=True, blockers=frozenset({"ur10_1"}))
+    assert not co.holdoffs.is_held_by_down("ur10_2", 7)
+    assert co.yield_order("ur10_2") is not None  # ur10_2 makes room for the downed robot to withdraw

@@ -47,8 +47,10 @@ def test_what_only_the_downed_robot_could_take_is_named_and_the_run_ends():
     r = _run(cell="ur10_x3", pack=V1[1], faults="robot_down=ur10_2@0")
     assert r["removed"] == 0 and r["sim_time_s"] < 5.0  # nothing the others can do: no wait to the stall watchdog
     assert r["faults"]["only_down_robots_can_take"] == ["Battery_Top"]
+    assert set(r["faults"]["under_what_down_robots_left"]) == {o["name"] for o in r["objects"]} - {"Battery_Top"}
     (down,) = r["faults"]["injected"]
-    assert down["outcome"] == "not recovered" and "only ur10_2 could take Battery_Top" in down["detail"]
+    # the others did all they could: nothing but what lies under the cover is left
+    assert down["outcome"] == "recovered" and "only ur10_2 could take Battery_Top; under those: " in down["detail"]
 
 
 def test_a_robot_going_down_over_the_pack_keeps_what_would_land_on_it():
@@ -90,3 +92,17 @@ def test_the_recording_shows_every_fault(tmp_path):
         texts += [str(x) for x in rb.column(col).to_pylist()]
     assert r["faults"]["injected"] and len(texts) == len(r["faults"]["injected"])
     assert all("fault: grasp" in t for t in texts)
+
+
+def test_what_a_downed_robot_stands_in_the_way_of_is_left_and_named_and_the_run_ends():
+    # generated:0: ur10_1 goes down lifting the cover at t=5.4 s and drops it on the tray's walls, turned: the cup
+    # of ur10_2 could lift it only past ur10_1's base. ur10_2 used to wait on ur10_1 until the stall watchdog
+    r = _run(pack="generated:0", faults="robot_down=ur10_1@0-60")
+    assert r["stall"] is None and r["end"] == "tree" and r["sim_time_s"] < 30.0 and r["collisions"] == 0
+    assert r["faults"]["blocked_by_down_robots"] == ["Battery_Top"]
+    under = set(r["faults"]["under_what_down_robots_left"])
+    assert under == {o["name"] for o in r["objects"]} - {"Battery_Top"}
+    reasons = {o["name"]: o["reason"] for o in r["objects"]}
+    assert reasons["Battery_Top"] == "robot down" and {reasons[n] for n in under} == {"covered"}
+    (down,) = r["faults"]["injected"]
+    assert down["outcome"] == "recovered" and "ur10_1 (down) stood in the way of Battery_Top" in down["detail"]
