@@ -10,7 +10,7 @@
 # Each cycle starts by asking the coordinator whether this robot must yield (its wait-for graph found a cycle
 # of waits, or another robot blocked by this one while it rests): then it parks out of the way until released.
 # Faults (--faults; docs/trees.md, "Faults and recovery"): a robot that goes down stops its work at once
-# (RobotDown, first in a reactive Selector, halts the rest), withdraws home out of the others' way if it can,
+# (RobotDown, first in a reactive Selector, halts the rest), withdraws to its parking pose out of the others' way if it can,
 # and its branch ends there (remove withdraw_if_possible to leave it where it stopped); a grasp whose vacuum did not seal is tried
 # again from above (twice); an object that slipped off fails the move to the bin, and the recovery branch
 # gives everything back, so the next look finds the object where it fell and someone claims it again.
