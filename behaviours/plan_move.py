@@ -83,6 +83,8 @@ class PlanMove(DisasmBehaviour):
                 self.coordinator.blocked(self.robot, e.blockers, self._what(), "rest pose or claimed corridor", self.now)
             if goal == "pregrasp":
                 self.coordinator.hold_off(self.robot, self.get_input("target"), self.now, blocked, e.blockers if blocked else frozenset())
+                if not blocked:
+                    self.coordinator.failed_from(self.robot, self.sv.motion.start_q(self.robot).tobytes())
             elif goal == "park":
                 self.coordinator.cancel_yield(self.robot, self.now, str(e))
 

@@ -79,7 +79,8 @@ class TargetKnown(RankTargets):
     choose from): after a drop it can go from the bin straight to it instead of first going home to look.
     The look from home is what uncovers objects nobody has seen, so without such a target the robot goes.
     ``blocked_count``: a target that only other robots are in the way of counts too (waiting for it, the robot
-    stays where it is instead of going home and back)."""
+    stays where it is instead of going home and back), unless the coordinator says this robot may not wait where
+    it stands (it has just failed to reach a target from there)."""
 
     BT_NODE_KIND = "Condition"
 
@@ -94,6 +95,9 @@ class TargetKnown(RankTargets):
 
     def update(self) -> py_trees.common.Status:
         if not self.get_input("enabled"):
+            return py_trees.common.Status.FAILURE
+        if self.get_input("blocked_count") and not self.coordinator.may_wait_at(self.robot, self.sv.motion.start_q(self.robot).tobytes()):
+            self.feedback_message = "failed to reach a target from here"
             return py_trees.common.Status.FAILURE
         cands = self.candidates(blocked_count=self.get_input("blocked_count"))
         self.feedback_message = f"next: {cands[0].label}" if cands else "nothing known"

@@ -112,7 +112,7 @@ def print_report(report: dict, console: Console | None = None) -> None:
         down = ", ".join(f"{r} at t={t:.1f} s" for r, t in faults["robots_down"].items())
         console.print(f"faults {faults['spec']}: recovered/injected " + (", ".join(kinds) or "none injected") + (f"; down: {down}" if down else "")
                       + (f"; only downed robots could take {', '.join(faults['only_down_robots_can_take'])}" if faults["only_down_robots_can_take"] else "")
-                      + (f"; downed robots stood in the way of {', '.join(faults['blocked_by_down_robots'])}" if faults.get("blocked_by_down_robots") else ""),
+                      + (f"; left to downed robots: {', '.join(faults['left_to_down_robots'])}" if faults.get("left_to_down_robots") else ""),
                       markup=False, highlight=False)
     yields = [text for _, text in report.get("yields", []) if " yields to " in text]
     if yields:

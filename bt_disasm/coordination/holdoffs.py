@@ -2,8 +2,9 @@
 
 Why two kinds: ``blocked`` (only other robots were in the way) is still work in sight, so the robot waits where it
 is; ``unreachable`` (no way at all from here) is not. Expired entries are dropped as new ones come in.
-A third kind has no expiry: ``by_down``, a target only robots that went down for good stand in the way of. It
-lasts while they stand where they are (``moved`` ends it when one of them moves again).
+A third kind has no expiry: ``by_down``, a target only robots that went down for good stand in the way of, or one
+the robots still up failed to reach again and again while some are down. It lasts while the downed robots stand
+where they are (``moved`` ends it when one of them moves again).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ class HoldOffs:
     blocked: dict[tuple[str, int], float] = field(default_factory=dict)  # (robot, track id) -> until (sim time)
     unreachable: dict[tuple[str, int], float] = field(default_factory=dict)
     by_down: dict[tuple[str, int], frozenset[str]] = field(default_factory=dict)  # (robot, track id) -> the downed robots in the way
+    tries: dict[tuple[str, int], int] = field(default_factory=dict)  # (robot, track id) -> failures to reach it
 
     def hold_off(self, robot: str, track_id: int, until: float, now: float, blocked: bool) -> None:
         for table in (self.unreachable, self.blocked):
@@ -42,6 +44,7 @@ class HoldOffs:
         ended = [k for k, b in self.by_down.items() if b & robots]
         for k in ended:
             del self.by_down[k]
+            self.tries.pop(k, None)
         return ended
 
     def next_expiry(self, robot: str, now: float) -> float:

@@ -41,6 +41,7 @@ class Coordinator:
     history: list[tuple[float, str]] = field(default_factory=list)  # (time, what was decided), for the log
     down: set[str] = field(default_factory=set)  # robots stopped for good (an injected fault): they cannot yield
     fixed: set[str] = field(default_factory=set)  # down robots that stand still and wait on nobody: obstacles for now
+    failed_at: dict[str, bytes] = field(default_factory=dict)  # robot -> the start from which it last failed to reach a target
 
     def __post_init__(self) -> None:
         if self.watchdog is None:
@@ -70,8 +71,29 @@ class Coordinator:
                 self.history.append((now, f"{robot} leaves #{track_id}: only {', '.join(sorted(blockers))} (down) stand in the way"))
             self.holdoffs.hold_for_good(robot, track_id, frozenset(blockers))
             return
+        if not blocked and self.down and robot not in self.down:
+            key = (robot, track_id)
+            self.holdoffs.tries[key] = self.holdoffs.tries.get(key, 0) + 1
+            if self.holdoffs.tries[key] >= self.params.down_give_up_tries:
+                # the robots that are up cannot reach it, so retrying waits for ever; ended when a downed robot
+                # moves (it may have stood in the way of the plan)
+                if not self.holdoffs.is_held_by_down(robot, track_id):
+                    self.history.append((now, f"{robot} leaves #{track_id}: failed to reach it {self.holdoffs.tries[key]} times with "
+                                              f"{', '.join(sorted(self.down))} down"))
+                self.holdoffs.hold_for_good(robot, track_id, frozenset(self.down))
+                return
         secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
         self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked)
+
+    def failed_from(self, robot: str, start: bytes) -> None:
+        """``robot`` found no way to a target from ``start`` (its configuration, as bytes), no robot in the way."""
+        self.failed_at[robot] = start
+
+    def may_wait_at(self, robot: str, start: bytes) -> bool:
+        """May ``robot`` wait where it stands for work in sight? Not where it has just failed to reach a target
+        (a posture wound far round at a bin, say): the next target's plan would start there too; from home
+        the planner has the whole cell in front of it."""
+        return self.failed_at.get(robot) != start
 
     def left_to_down(self, track_id: int, takers: list[str]) -> bool:
         """Has every robot of ``takers`` (the live robots that could take the track) left it because only

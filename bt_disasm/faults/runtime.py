@@ -260,7 +260,7 @@ class FaultRuntime:
                 if only_down:
                     extra.append(f"only {down} could take {', '.join(only_down)}")
                 if blocked:
-                    extra.append(f"{down} (down) stood in the way of {', '.join(blocked)}")
+                    extra.append(f"the others left {', '.join(blocked)} to {down} (in their way, or out of the others' reach)")
                 if under:
                     extra.append(f"under those: {', '.join(under)}")
                 if missed:
@@ -277,7 +277,7 @@ def faults_block(injector: FaultInjector | None, left: list[str] | None = None, 
     """The report's ``faults`` entry (the same keys with no faults injected)."""
     if injector is None:
         return {"spec": None, "injected": [], "summary": {}, "robots_down": {}, "only_down_robots_can_take": [],
-                "blocked_by_down_robots": [], "under_what_down_robots_left": [], "dropped_outside_tray": [], "noisy_detections": 0}
+                "left_to_down_robots": [], "under_what_down_robots_left": [], "dropped_outside_tray": [], "noisy_detections": 0}
     return {
         "spec": injector.spec.describe(),
         "seed": injector.spec.seed if injector.spec.seed is not None else injector.seed,
@@ -285,7 +285,8 @@ def faults_block(injector: FaultInjector | None, left: list[str] | None = None, 
         "summary": injector.summary(),
         "robots_down": {r: round(t, 3) for r, t in injector.down.items()},
         "only_down_robots_can_take": list(left or []),  # objects no robot still up can reach with a bin of its own
-        "blocked_by_down_robots": list(blocked or []),  # objects the others left: only downed robots stand in their way
+        "left_to_down_robots": list(blocked or []),  # objects the others left: only downed robots stood in their way, or
+        # the others failed to reach them coordination.down_give_up_tries times
         "under_what_down_robots_left": list(under or []),  # what lies under (or is fastened by) those two kinds
         "dropped_outside_tray": list(dropped or []),  # dropped by a robot going down where no camera looks
         "noisy_detections": injector.noisy_detections,

@@ -117,3 +117,30 @@ def test_a_downed_robot_still_waiting_for_its_way_out_is_no_fixed_obstacle():
     co.hold_off("ur10_2", 7, 1.5, blocked=True, blockers=frozenset({"ur10_1"}))
     assert not co.holdoffs.is_held_by_down("ur10_2", 7)
     assert co.yield_order("ur10_2") is not None  # ur10_2 makes room for the downed robot to withdraw
+
+
+def test_with_a_robot_down_a_target_the_others_keep_failing_to_reach_is_left_to_it():
+    co = _one_down()
+    tries = int(co.params.down_give_up_tries)
+    for k in range(tries - 1):
+        co.hold_off("ur10_2", 9, 2.0 + 4 * k, blocked=False)
+        assert not co.holdoffs.is_held_by_down("ur10_2", 9) and co.holdoffs.is_unreachable("ur10_2", 9, 2.1 + 4 * k)
+    co.hold_off("ur10_2", 9, 2.0 + 4 * tries, blocked=False)
+    assert co.left_to_down(9, ["ur10_2"])
+    co.update(50.0, {"ur10_2"}, set(ROBOTS), 0)  # the downed robot moves: it may have been in the way of the plan
+    assert not co.left_to_down(9, ["ur10_2"]) and ("ur10_2", 9) not in co.holdoffs.tries
+
+
+def test_without_a_robot_down_failures_to_reach_only_hold_off_for_a_while():
+    co = Coordinator(CoordinationParams(), ROBOTS)
+    for k in range(10):
+        co.hold_off("ur10_2", 9, 4.0 * k, blocked=False)
+    assert not co.holdoffs.is_held_by_down("ur10_2", 9) and not co.holdoffs.is_unreachable("ur10_2", 9, 40.0)
+
+
+def test_a_robot_may_not_wait_where_it_has_just_failed_to_reach_a_target():
+    co = Coordinator(CoordinationParams(), ROBOTS)
+    here, home = b"at the bin", b"home"
+    assert co.may_wait_at("ur10_2", here)
+    co.failed_from("ur10_2", here)
+    assert not co.may_wait_at("ur10_2", here) and co.may_wait_at("ur10_2", home) and co.may_wait_at("ur10_1", here)

@@ -99,10 +99,10 @@ def test_what_a_downed_robot_stands_in_the_way_of_is_left_and_named_and_the_run_
     # of ur10_2 could lift it only past ur10_1's base. ur10_2 used to wait on ur10_1 until the stall watchdog
     r = _run(pack="generated:0", faults="robot_down=ur10_1@0-60")
     assert r["stall"] is None and r["end"] == "tree" and r["sim_time_s"] < 30.0 and r["collisions"] == 0
-    assert r["faults"]["blocked_by_down_robots"] == ["Battery_Top"]
+    assert r["faults"]["left_to_down_robots"] == ["Battery_Top"]
     under = set(r["faults"]["under_what_down_robots_left"])
     assert under == {o["name"] for o in r["objects"]} - {"Battery_Top"}
     reasons = {o["name"]: o["reason"] for o in r["objects"]}
     assert reasons["Battery_Top"] == "robot down" and {reasons[n] for n in under} == {"covered"}
     (down,) = r["faults"]["injected"]
-    assert down["outcome"] == "recovered" and "ur10_1 (down) stood in the way of Battery_Top" in down["detail"]
+    assert down["outcome"] == "recovered" and "the others left Battery_Top to ur10_1" in down["detail"]
