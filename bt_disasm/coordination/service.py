@@ -63,9 +63,10 @@ class Coordinator:
         self.grasps[robot] = self.grasps.get(robot, 0) + 1
 
     def hold_off(self, robot: str, track_id: int, now: float, blocked: bool, blockers: frozenset[str] = frozenset()) -> None:
-        """Leave ``track_id`` alone for the blocked or the unreachable hold-off; when only robots that are down
-        and stand still (``blockers``) are in the way, for as long as they stand there: nobody will move them
-        out of the way, so waiting for them would wait forever."""
+        """Leave ``track_id`` alone for the blocked or the unreachable hold-off. For as long as the downed robots
+        stand where they are, when only such robots (``blockers``) are in the way (nobody will move them out of
+        the way: waiting for them waits for ever), or when, with a robot down, this one has failed to reach it
+        ``down_give_up_tries`` times (it was the downed robot's to take)."""
         if blocked and blockers and set(blockers) <= self.fixed:
             if not self.holdoffs.is_held_by_down(robot, track_id):
                 self.history.append((now, f"{robot} leaves #{track_id}: only {', '.join(sorted(blockers))} (down) stand in the way"))
