@@ -82,9 +82,11 @@ class PlanMove(DisasmBehaviour):
             if blocked and e.blockers:
                 self.coordinator.blocked(self.robot, e.blockers, self._what(), "rest pose or claimed corridor", self.now)
             if goal == "pregrasp":
-                self.coordinator.hold_off(self.robot, self.get_input("target"), self.now, blocked, e.blockers if blocked else frozenset())
+                start = self.sv.motion.start_q(self.robot)
+                from_home = bool(np.allclose(start, self.sv.cell.robot(self.robot).home_q, atol=1e-6))
+                self.coordinator.hold_off(self.robot, self.get_input("target"), self.now, blocked, e.blockers if blocked else frozenset(), from_home)
                 if not blocked:
-                    self.coordinator.failed_from(self.robot, self.sv.motion.start_q(self.robot).tobytes())
+                    self.coordinator.failed_from(self.robot, start.tobytes())
             elif goal == "park":
                 self.coordinator.cancel_yield(self.robot, self.now, str(e))
 

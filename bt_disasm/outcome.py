@@ -27,13 +27,14 @@ REASONS = ("wrong bin", "dropped outside a bin", "held", "no bin", "unreachable"
 EVENTS_KEPT = 5000  # the report keeps the whole event list up to this many, else its tail (and says how many)
 
 
-def blockers(pack: PackConfig, name: str, gone: set[str]) -> list[str]:
-    """The objects still in place that cover or fasten ``name``."""
+def blockers(pack: PackConfig, name: str, gone: set[str], on: Mapping[str, list[str]] | None = None) -> list[str]:
+    """The objects still in place that cover, fasten or rest on ``name`` (``on``: what each object rests on,
+    ``validation.geometry.resting_on``)."""
     out = []
     for o in pack.objects:
         if o.name == name or o.name in gone:
             continue
-        if name in o.holds or name in o.covers or "*" in o.covers:
+        if name in o.holds or name in o.covers or "*" in o.covers or (on is not None and name in on[o.name]):
             out.append(o.name)
     return out
 
@@ -45,10 +46,12 @@ def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping
     ``downed`` the robots that are out of the run (faults), ``in_way_of_down`` the objects the robots still up
     left because only downed robots stand in their way, ``end`` one of the END_* values."""
     from .config import reach_report
+    from .validation.geometry import resting_on
 
     downed, in_way_of_down = set(downed), set(in_way_of_down)
     reach = reach_report(cell, pack, cell.coordination.reach_fraction)
     gone = {n for n, r in removed.items() if r} | set(held)
+    on = resting_on(pack)
     out: dict[str, str | None] = {}
     for o in objects:
         name, cls = o["name"], o["class"]
@@ -66,7 +69,7 @@ def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping
             out[name] = "unreachable"
         elif all(r in downed for r in reach[name] if cell.has_bin(r, cls)) or name in in_way_of_down:
             out[name] = "robot down"
-        elif blockers(pack, name, gone):
+        elif blockers(pack, name, gone, on):
             out[name] = "covered"
         elif end == END_STALL:
             out[name] = "stall"

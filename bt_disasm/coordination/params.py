@@ -26,7 +26,7 @@ class CoordinationParams:
     # --- hold-offs: a target a robot failed on is left to others (or to later)
     blocked_hold_s: float = 0.5  # only other robots were in the way (they move on)
     unreachable_hold_s: float = 3.0  # no way to reach it at all
-    down_give_up_tries: float = 3  # with a robot down, a target a robot still up failed to reach this often is left to the
+    down_give_up_tries: float = 3  # with a robot down, a target a robot still up failed to reach from home this often is left to the
     # downed robots (the report names it): the robot that would have taken it is gone, retrying would wait for ever
     # --- waiting on others' commitments
     conflict_retry_s: float = 0.3  # after a conflict with where another robot will rest, plan again this much later

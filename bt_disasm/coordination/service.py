@@ -62,17 +62,19 @@ class Coordinator:
     def grasped(self, robot: str) -> None:
         self.grasps[robot] = self.grasps.get(robot, 0) + 1
 
-    def hold_off(self, robot: str, track_id: int, now: float, blocked: bool, blockers: frozenset[str] = frozenset()) -> None:
+    def hold_off(self, robot: str, track_id: int, now: float, blocked: bool, blockers: frozenset[str] = frozenset(),
+                 from_home: bool = True) -> None:
         """Leave ``track_id`` alone for the blocked or the unreachable hold-off. For as long as the downed robots
         stand where they are, when only such robots (``blockers``) are in the way (nobody will move them out of
         the way: waiting for them waits for ever), or when, with a robot down, this one has failed to reach it
-        ``down_give_up_tries`` times (it was the downed robot's to take)."""
+        from home ``down_give_up_tries`` times (it was the downed robot's to take; a failure from elsewhere, a
+        posture wound round at a bin, says little about the target)."""
         if blocked and blockers and set(blockers) <= self.fixed:
             if not self.holdoffs.is_held_by_down(robot, track_id):
                 self.history.append((now, f"{robot} leaves #{track_id}: only {', '.join(sorted(blockers))} (down) stand in the way"))
             self.holdoffs.hold_for_good(robot, track_id, frozenset(blockers))
             return
-        if not blocked and self.down and robot not in self.down:
+        if not blocked and from_home and self.down and robot not in self.down:
             key = (robot, track_id)
             self.holdoffs.tries[key] = self.holdoffs.tries.get(key, 0) + 1
             if self.holdoffs.tries[key] >= self.params.down_give_up_tries:

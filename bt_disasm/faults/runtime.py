@@ -286,7 +286,7 @@ def faults_block(injector: FaultInjector | None, left: list[str] | None = None, 
         "robots_down": {r: round(t, 3) for r, t in injector.down.items()},
         "only_down_robots_can_take": list(left or []),  # objects no robot still up can reach with a bin of its own
         "left_to_down_robots": list(blocked or []),  # objects the others left: only downed robots stood in their way, or
-        # the others failed to reach them coordination.down_give_up_tries times
+        # the others failed to reach them from home coordination.down_give_up_tries times
         "under_what_down_robots_left": list(under or []),  # what lies under (or is fastened by) those two kinds
         "dropped_outside_tray": list(dropped or []),  # dropped by a robot going down where no camera looks
         "noisy_detections": injector.noisy_detections,
@@ -294,16 +294,23 @@ def faults_block(injector: FaultInjector | None, left: list[str] | None = None, 
 
 
 def covered_by(pack: PackConfig, names: list[str]) -> list[str]:
-    """What ``names`` cover or fasten, directly or through others (the pack file's covers/holds)."""
+    """What ``names`` cover, fasten or rest on, directly or through others (the pack file's covers/holds, and
+    stacks: an object under another's footprint, its top at the other's bottom)."""
+    from bt_disasm.validation.geometry import resting_on
+
+    on = resting_on(pack)
     by_name = {o.name: o for o in pack.objects}
+
+    def below(o) -> list[str]:
+        return [x.name for x in pack.objects if x.name != o.name] if "*" in o.covers else [*o.covers, *o.holds, *on[o.name]]
+
     out: list[str] = []
     todo = list(names)
     while todo:
         o = by_name.get(todo.pop())
         if o is None:
             continue
-        under = [x.name for x in pack.objects if x.name != o.name] if "*" in o.covers else [*o.covers, *o.holds]
-        for n in under:
+        for n in below(o):
             if n not in out and n not in names:
                 out.append(n)
                 todo.append(n)

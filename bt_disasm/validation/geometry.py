@@ -79,6 +79,18 @@ def footprints(pack: PackConfig) -> dict[str, np.ndarray]:
     return {o.name: rect(o.xyz[0], o.xyz[1], *o.footprint, o.yaw) for o in pack.objects}
 
 
+def resting_on(pack: PackConfig, tol_m: float = 0.002) -> dict[str, list[str]]:
+    """Object -> the objects it rests on (under its footprint, their top at its bottom): stacks, which the
+    pack file does not declare as covers."""
+    feet = footprints(pack)
+    out: dict[str, list[str]] = {}
+    for o in pack.objects:
+        bottom = o.xyz[2] - o.half_height
+        out[o.name] = [x.name for x in pack.objects if x.name != o.name and abs(x.xyz[2] + x.half_height - bottom) <= tol_m
+                       and overlap(feet[o.name], feet[x.name])]
+    return out
+
+
 # ------------------------------------------------------------------------------------------------ cell alone
 
 

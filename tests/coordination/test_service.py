@@ -144,3 +144,10 @@ def test_a_robot_may_not_wait_where_it_has_just_failed_to_reach_a_target():
     assert co.may_wait_at("ur10_2", here)
     co.failed_from("ur10_2", here)
     assert not co.may_wait_at("ur10_2", here) and co.may_wait_at("ur10_2", home) and co.may_wait_at("ur10_1", here)
+
+
+def test_failures_to_reach_from_elsewhere_than_home_do_not_count_towards_leaving_a_target():
+    co = _one_down()
+    for k in range(10):
+        co.hold_off("ur10_2", 9, 2.0 + 4 * k, blocked=False, from_home=False)  # wound round at a bin
+    assert not co.left_to_down(9, ["ur10_2"])

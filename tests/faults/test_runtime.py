@@ -64,3 +64,11 @@ def test_a_track_seen_in_part_past_a_left_cover_is_no_work_either():
     assert [t.id for t in live_work(sv, model, [cover, peeking, far], 0.85)] == [3]
     peeking.occluded = False  # seen whole beside the cover: something to take
     assert [t.id for t in live_work(sv, model, [cover, peeking, far], 0.85)] == [2, 3]
+
+
+def test_covered_by_follows_stacks():
+    pack = load_pack("generated:5")
+    cells = [o for o in pack.objects if o.name.startswith("Leaf_Cell_1_")]
+    top = max(cells, key=lambda o: o.xyz[2])
+    assert set(covered_by(pack, [top.name])) == {o.name for o in cells} - {top.name}
+    assert covered_by(pack, [min(cells, key=lambda o: o.xyz[2]).name]) == []  # the bottom cell rests on the floor
