@@ -14,7 +14,7 @@ from .config import CellConfig, PackConfig
 from .coordination import Coordinator, CoordinationParams
 from .removals import RemovalLog
 from .reservations import Reservations
-from .worldmodel import WorldModel
+from .worldmodel import TrayGate, WorldModel
 
 if TYPE_CHECKING:
     from .faults import FaultInjector
@@ -38,6 +38,11 @@ class Services:
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (time, level, text)
     last_frames: dict[str, Any] = field(default_factory=dict)  # robot -> (image, detections)
     faults: "FaultInjector | None" = None  # injected faults (None: a run without any)
+
+    def __post_init__(self) -> None:
+        # the world model refuses detections where nothing in this pack's tray can lie (worldmodel.TrayGate)
+        if self.model.tray is None and isinstance(self.pack, PackConfig):
+            self.model.tray = TrayGate.from_pack(self.pack)
 
     @property
     def params(self) -> CoordinationParams:

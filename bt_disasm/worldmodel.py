@@ -26,6 +26,48 @@ class TrackState(str, Enum):
 
 ACTIVE = (TrackState.DETECTED, TrackState.CLAIMED)
 
+# a detection's footprint centre may lie this far beyond the tray's inside before it is refused: about twice the
+# learned model's worst p95 grasp-point error on generated packs (1.5-2.5 mm; docs/perception.md). A real object
+# in the tray has its centre at least half its narrowest width (4.5 mm for a screw) inside the walls as well
+TRAY_MARGIN_M = 0.005
+# ... unless its top is this far above the rim: the thinnest object (a 5 mm plate) lying on a wall stands higher
+RIM_CLEAR_M = 0.002
+
+
+@dataclass(frozen=True)
+class TrayGate:
+    """Where a detection can be something to take: over the tray's inside, or standing on its rim.
+
+    Why: a look that sees part of a wall (its inner face, its rim) may take it for an object. Such a ghost sits
+    where nothing can lie, with its centre over the wall or beyond it and its top at or below the rim; no look
+    ever finds a surface below it, so it is never dropped, and work seems to remain after the last object is out
+    (three watchdog ends with detect faults, generated packs 10 and 11). An object really on the walls (the cover,
+    which spans them, or one knocked onto a wall) stands above the rim and passes.
+    """
+
+    origin_xy: tuple[float, float]
+    yaw: float
+    half_inside: tuple[float, float]  # half the inner extents, pack frame (outer less the walls)
+    rim_z: float
+    margin_m: float = TRAY_MARGIN_M
+    rim_clear_m: float = RIM_CLEAR_M
+
+    @classmethod
+    def from_pack(cls, pack) -> TrayGate:
+        """The gate of a :class:`bt_disasm.config.PackConfig`'s tray."""
+        sx, sy, _ = pack.tray.outer
+        w = pack.tray.wall
+        return cls((pack.origin[0], pack.origin[1]), pack.yaw, (sx / 2 - w, sy / 2 - w), pack.tray_top_z)
+
+    def admits(self, cx: float, cy: float, top_z: float) -> bool:
+        """A footprint centred at world (cx, cy) with its top at ``top_z`` can be an object."""
+        if top_z > self.rim_z + self.rim_clear_m:
+            return True  # on the rim or above it (the cover)
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        dx, dy = cx - self.origin_xy[0], cy - self.origin_xy[1]
+        px, py = c * dx + s * dy, -s * dx + c * dy
+        return abs(px) <= self.half_inside[0] + self.margin_m and abs(py) <= self.half_inside[1] + self.margin_m
+
 
 @dataclass
 class Track:
@@ -85,7 +127,7 @@ def footprint_overlap(a: Track, b: Track) -> float:
 class WorldModel:
     """Object tracks; association by class and footprint overlap, never by simulator identity."""
 
-    def __init__(self, workspace_min, workspace_max):
+    def __init__(self, workspace_min, workspace_max, tray: TrayGate | None = None):
         self.tracks: dict[int, Track] = {}
         self._next = 1
         self.ws_min = np.asarray(workspace_min, dtype=float)
@@ -100,6 +142,9 @@ class WorldModel:
         # a new track waits for a second sighting before anyone picks it (it is made stale): with a detector that
         # misses objects, the first look may have missed what lies on it (set by bt_disasm.faults.runtime)
         self.confirm_new = False
+        # where a detection can be an object (None: anywhere in the workspace box); Services sets it from the pack
+        self.tray = tray
+        self.refused = 0  # detections the tray gate refused (what a debugging session asks first)
 
     # ---------------------------------------------------------------- queries
     def active(self) -> list[Track]:
@@ -127,6 +172,9 @@ class WorldModel:
             g = d.grasp_point
             if np.any(g < self.ws_min) or np.any(g > self.ws_max):
                 continue  # in a bin, in the air, outside the pack
+            if self.tray is not None and not self.tray.admits(d.footprint[0], d.footprint[1], d.top_z):
+                self.refused += 1
+                continue  # over a wall or beyond it, below the rim: part of the tray seen as an object
             if any(np.linalg.norm(g - tp) < 0.12 for tp in tools):
                 continue  # at a gripper: being picked or carried
             tr = self._associate(d)

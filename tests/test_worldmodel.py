@@ -1,6 +1,9 @@
 """WorldModel: lifting an object away makes what lay under it stale (it was seen only in part, from the side)
 until a camera sees it again (RankTargets skips stale tracks: a fresh look first)."""
 
+import dataclasses
+import math
+
 import numpy as np
 
 from bt_disasm.perception.detection import Detection
@@ -44,3 +47,67 @@ def test_a_new_track_near_where_a_dropped_object_fell_finds_it_again():
     assert 7 in m.missing
     m.update([_det(0.02, cx=0.25)], 2.0, tools=[])
     assert m.missing == {}
+
+
+def _turned_tray_gate():
+    """A 0.50 x 0.40 m tray with 10 mm walls, its rim at 0.12 m, centred at (0.05, 0) and turned 10 degrees."""
+    from bt_disasm.worldmodel import TrayGate
+
+    return TrayGate((0.05, 0.0), math.radians(10.0), (0.24, 0.19), 0.12)
+
+
+def _in_pack_frame(gate, px: float, py: float) -> tuple[float, float]:
+    c, s = math.cos(gate.yaw), math.sin(gate.yaw)
+    return gate.origin_xy[0] + c * px - s * py, gate.origin_xy[1] + s * px + c * py
+
+
+def test_the_tray_gate_refuses_what_lies_over_a_wall_below_the_rim_and_passes_what_stands_on_it():
+    g = _turned_tray_gate()
+    wall_x = _in_pack_frame(g, 0.245, 0.0)  # the middle of the +x wall (the inside ends at 0.24)
+    wall_y = _in_pack_frame(g, 0.0, -0.196)  # 6 mm beyond the inside, into the -y wall
+    inside = _in_pack_frame(g, 0.236, -0.186)  # a screw in the corner: its centre 4 mm inside both walls
+    edge = _in_pack_frame(g, 0.244, 0.0)  # 4 mm beyond the inside: within the perception margin
+    beyond = _in_pack_frame(g, 0.30, 0.10)  # outside the tray
+    assert not g.admits(*wall_x, 0.072) and not g.admits(*wall_y, 0.064)  # a side face of the wall seen as a plate
+    assert not g.admits(*wall_x, 0.121)  # its rim
+    assert not g.admits(*beyond, 0.03)
+    assert g.admits(*inside, 0.02) and g.admits(*edge, 0.05)
+    assert g.admits(*wall_x, 0.13) and g.admits(*beyond, 0.13)  # the cover on the walls, a cable knocked onto one
+    # the yaw is used: a corner of the turned tray's inside lies beyond the inside of the same tray unturned
+    corner = _in_pack_frame(g, 0.235, 0.185)
+    assert g.admits(*corner, 0.02)
+    assert not dataclasses.replace(g, yaw=0.0).admits(*corner, 0.02)
+
+
+def _plate(cx: float, cy: float, top: float) -> Detection:
+    return Detection("plate", 0.9, "r", (0.0, 0.0), (0, 0, 1, 1), np.array([cx, cy, top]), (cx, cy, 0.01, 0.033, 0.3), top, 80, True)
+
+
+def test_a_world_model_with_a_tray_gate_makes_no_track_of_a_wall_and_keeps_what_is_inside():
+    g = _turned_tray_gate()
+    m = WorldModel((-0.4, -0.3, 0.0), (0.5, 0.3, 0.2), tray=g)
+    m.confirm_new, m.misses_to_lose = True, 3  # set for a detector that misses (the detect fault)
+    for t in (1.0, 2.0, 3.0):
+        assert m.update([_plate(*_in_pack_frame(g, 0.245, -0.1), 0.072)], t, tools=[]) == []
+    assert m.tracks == {} and m.refused == 3
+    (tr,) = m.update([_plate(*_in_pack_frame(g, 0.22, -0.1), 0.02)], 4.0, tools=[])
+    assert tr.object_class == "plate" and m.refused == 3
+    # without a gate (a world model built without a pack) the same ghost is a track, as before
+    free = WorldModel((-0.4, -0.3, 0.0), (0.5, 0.3, 0.2))
+    assert len(free.update([_plate(*_in_pack_frame(g, 0.245, -0.1), 0.072)], 1.0, tools=[])) == 1
+
+
+def test_services_give_the_world_model_the_gate_of_the_pack_tray():
+    from bt_disasm.config import load_pack
+    from bt_disasm.services import Services
+    from bt_disasm.worldmodel import TrayGate
+
+    pack = load_pack("generated:11")  # a turned tray
+    m = WorldModel((-0.4, -0.3, 0.0), (0.5, 0.3, 0.2))
+    Services(world=None, cell=None, pack=pack, model=m, motion=None, reservations=None, cameras={}, grippers={}, perception=None, coordinator=None)
+    assert m.tray == TrayGate.from_pack(pack)
+    assert m.tray.yaw == pack.yaw and m.tray.rim_z == pack.tray_top_z
+    assert m.tray.half_inside == (pack.tray.outer[0] / 2 - pack.tray.wall, pack.tray.outer[1] / 2 - pack.tray.wall)
+    for o in pack.objects:  # every object of the pack, where the pack file puts it, is admitted
+        x, y, z = pack.world_xyz(o)
+        assert m.tray.admits(x, y, z + o.half_height), o.name
