@@ -6,6 +6,7 @@ import py_trees
 from py_trees.ports import PortInformation
 
 from bt_disasm.worldmodel import TrackState
+from bt_disasm.sim.gripper import RELEASE_CLEAR_M
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
 
@@ -29,7 +30,7 @@ class Drop(DisasmBehaviour):
         if self._until is not None:
             return py_trees.common.Status.SUCCESS if self.now >= self._until else py_trees.common.Status.RUNNING
         sv, robot = self.sv, self.robot
-        name = sv.grippers[robot].release()
+        name = sv.grippers[robot].release(clear_m=RELEASE_CLEAR_M)  # clear of the cup: it falls, not hangs
         if name is None:
             return self.fail("nothing held")
         target = self.get_input("target")

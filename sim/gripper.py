@@ -15,6 +15,12 @@ from .kinematics import matrix_from_quat, quat_from_matrix
 from .urdf import CUP_RADIUS
 from .world import World
 
+# a vented cup lets go: the released object is moved this far down first, clear of the cup's face. Why: it was
+# carried at its pose against the face when it was sealed, a fraction of a millimetre into the cup's collision
+# margin; Bullet then finds contacts on both sides of the face and the object hangs under the cup after release
+# (a cable over its bin, 1 s, until the arm moved off and dragged it: a 1.1 mm graze counted as a collision on
+# generated:5, seed 2, with faults). 3 mm is more than that margin and less than any drop's clearance over a bin
+RELEASE_CLEAR_M = 0.003
 SEAL_DISTANCE_M = 0.008  # the cup seals when an object surface is this close to the suction plane
 # where the face feels (tool frame offsets, the face's plane; the tool points down): the centre and two rings
 _FACE_POINTS = np.array([[0.0, 0.0, 0.0]] + [[f * CUP_RADIUS * np.cos(a), f * CUP_RADIUS * np.sin(a), 0.0]
@@ -129,13 +135,20 @@ class VacuumGripper:
             self.faults.grasped(self.robot, name, w.time)
         return True
 
-    def release(self) -> str | None:
+    def release(self, clear_m: float = 0.0) -> str | None:
+        """Let go of what is held (its name, None if nothing was). ``clear_m``: move it that far straight down
+        first, out of contact with the cup (see RELEASE_CLEAR_M), with no velocity, so it falls under gravity."""
         w = self.world
         a = w.attached.pop(self.robot, None)
         w.carry_rel.pop(self.robot, None)
         if a is None:
             return None
         p.removeConstraint(a[1], physicsClientId=w.client)
+        if clear_m > 0.0:
+            body = w.objects[a[0]].body
+            pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=w.client)
+            p.resetBasePositionAndOrientation(body, [pos[0], pos[1], pos[2] - clear_m], orn, physicsClientId=w.client)
+            p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=w.client)
         return a[0]
 
     def held_relative_pose(self) -> tuple[np.ndarray, np.ndarray] | None:

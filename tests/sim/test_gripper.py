@@ -151,3 +151,36 @@ def test_a_guard_lets_the_cup_come_down_on_the_surface_it_expects(world):
         w.step(1 / 30)
     assert guard.tripped is None and not seg.aborted
     assert g.sense() == "Screw_1"
+
+
+def test_a_release_with_clearance_starts_the_object_clear_of_the_cup_and_at_rest(world):
+    """Drop releases with RELEASE_CLEAR_M: a carried object sits within the cup's contact margin, where Bullet
+    can keep contacts on both sides of the face and hold it under the cup (a cable hung on a cup over its bin
+    for 1 s, then the arm moving off grazed it). Moved clear first, nothing of the arm touches it as it falls."""
+    import pybullet as p
+
+    from bt_disasm.sim.gripper import RELEASE_CLEAR_M
+
+    w = world
+    _without_cover(w)
+    r = w.robots["ur10_1"]
+    g = VacuumGripper(w, "ur10_1")
+    screw = w.object_pose("Screw_1")[0]
+    top = screw[2] + w.objects["Screw_1"].spec.half_height
+    _move_tool(w, "ur10_1", np.array([screw[0], screw[1], top + 0.002]))
+    assert g.attach("Screw_1")
+    for k in range(1, 11):
+        _move_tool(w, "ur10_1", np.array([screw[0], screw[1], top + 0.002 + 0.01 * k]))
+    body = w.objects["Screw_1"].body
+    near = p.getClosestPoints(r.body, body, 0.003, linkIndexA=g._cup, physicsClientId=w.client)
+    assert near and min(pt[8] for pt in near) < 0.003  # carried against the face
+    before = w.object_pose("Screw_1")[0]
+    assert g.release(clear_m=RELEASE_CLEAR_M) == "Screw_1" and g.held is None
+    after = w.object_pose("Screw_1")[0]
+    assert after[2] == pytest.approx(before[2] - RELEASE_CLEAR_M, abs=1e-6) and after[:2] == pytest.approx(before[:2])
+    assert p.getBaseVelocity(body, physicsClientId=w.client) == ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    d = min(pt[8] for pt in p.getClosestPoints(r.body, body, 0.05, linkIndexA=g._cup, physicsClientId=w.client))
+    assert d >= RELEASE_CLEAR_M - 1e-4  # out of the cup's margin
+    w.step(1 / 30)
+    assert not p.getContactPoints(r.body, body, physicsClientId=w.client)
+    assert w.object_pose("Screw_1")[0][2] < after[2] - 0.001  # falling
