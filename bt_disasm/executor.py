@@ -29,7 +29,7 @@ from .reservations import Reservations
 from .resources import resolve_named
 from .services import Services
 from .treefile import load_tree
-from .worldmodel import TrackState, WorldModel
+from .worldmodel import TrackState, TrayGate, WorldModel
 
 
 @dataclass
@@ -104,7 +104,7 @@ class Episode:
         w = self.world
         oz, sz = self.pack.origin[2], self.pack.tray.outer[2]
         (x0, y0), (x1, y1) = self.pack.tray_bounds()
-        model = WorldModel((x0, y0, oz), (x1, y1, oz + sz + 0.03))
+        model = WorldModel((x0, y0, oz), (x1, y1, oz + sz + 0.03), tray=TrayGate.from_pack(self.pack))
         scene = PlanningScene(
             w.fixtures,
             [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in self.cell.robots],
@@ -392,6 +392,7 @@ class Episode:
             "safety_distance_m": self.cell.safety_distance_m,
             "below_safety_steps": self.monitor.below_safety_steps,
             "tracks": {s.value: sum(1 for t in sv.model.tracks.values() if t.state == s) for s in TrackState},
+            "detections_refused": sv.model.refused,  # over the tray's walls below the rim (worldmodel.TrayGate)
             "planning": sv.motion.stats.summary(),
             "wall_time_s": _r(self.wall_time_s, 2),
             "events": [(_r(t), lvl, txt) for t, lvl, txt in events],
