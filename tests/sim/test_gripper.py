@@ -107,6 +107,12 @@ def _without_cover(w):
     w.objects["Battery_Top"].removed = True
 
 
+def _top(w, name: str) -> tuple[np.ndarray, float]:
+    """An object's position and the height of its top."""
+    pos = w.object_pose(name)[0]
+    return pos, pos[2] + w.objects[name].spec.half_height
+
+
 def test_a_guarded_approach_stops_above_an_unseen_object_before_touching_it(world):
     """The cup comes down on a cable that perception thinks is bare, with a screw on it: the guard, armed for
     surfaces above the cable's top, stops the arm with the face over the screw, and nothing touches."""
@@ -116,9 +122,8 @@ def test_a_guarded_approach_stops_above_an_unseen_object_before_touching_it(worl
     _without_cover(w)
     r = w.robots["ur10_1"]
     g = VacuumGripper(w, "ur10_1")
-    cable, screw = w.object_pose("Cable_1")[0], w.object_pose("Screw_1")[0]
-    cable_top = cable[2] + w.objects["Cable_1"].spec.half_height
-    screw_top = screw[2] + w.objects["Screw_1"].spec.half_height
+    _, cable_top = _top(w, "Cable_1")
+    screw, screw_top = _top(w, "Screw_1")
     above = np.array([screw[0], screw[1], cable_top + 0.002])
     _move_tool(w, "ur10_1", above + [0, 0, 0.06])
     T = pose_matrix(above, tool_down_rotation(0.0))
@@ -140,8 +145,7 @@ def test_a_guard_lets_the_cup_come_down_on_the_surface_it_expects(world):
     _without_cover(w)
     r = w.robots["ur10_1"]
     g = VacuumGripper(w, "ur10_1")
-    screw = w.object_pose("Screw_1")[0]
-    screw_top = screw[2] + w.objects["Screw_1"].spec.half_height
+    screw, screw_top = _top(w, "Screw_1")
     above = np.array([screw[0], screw[1], screw_top + 0.002])
     _move_tool(w, "ur10_1", above + [0, 0, 0.06])
     q_down = r.kin.ik_tool_candidates(pose_matrix(above, tool_down_rotation(0.0)), r.q, np.full(6, -2 * np.pi), np.full(6, 2 * np.pi))[0]
@@ -165,8 +169,7 @@ def test_a_release_with_clearance_starts_the_object_clear_of_the_cup_and_at_rest
     _without_cover(w)
     r = w.robots["ur10_1"]
     g = VacuumGripper(w, "ur10_1")
-    screw = w.object_pose("Screw_1")[0]
-    top = screw[2] + w.objects["Screw_1"].spec.half_height
+    screw, top = _top(w, "Screw_1")
     _move_tool(w, "ur10_1", np.array([screw[0], screw[1], top + 0.002]))
     assert g.attach("Screw_1")
     for k in range(1, 11):
