@@ -353,7 +353,7 @@ class Episode:
         held = {g.held: n for n, g in sv.grippers.items() if g.held is not None}
         reasons = object_reasons(self.cell, self.pack, objects, removed={n: o.removed for n, o in w.objects.items()},
                                  held=held, end=end, downed=self.downed | self._robots_down(),
-                                 in_way_of_down=self.faults.left_to_down() if self.faults is not None else ())
+                                 in_way_of_down=self.faults.left_to_down() + self.faults.dropped_outside if self.faults is not None else ())
         for o in objects:
             o["reason"] = reasons[o["name"]]
             o["held_by"] = held.get(o["name"])

@@ -44,7 +44,8 @@ def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping
                    in_way_of_down: Iterable[str] = ()) -> dict[str, str | None]:
     """``{object: reason}`` with None for an object in its right bin; ``held`` maps object -> robot holding it,
     ``downed`` the robots that are out of the run (faults), ``in_way_of_down`` the objects the robots still up
-    left because only downed robots stand in their way, ``end`` one of the END_* values."""
+    left to downed robots (in their way, out of the others' reach, or dropped outside the tray by a robot going
+    down), ``end`` one of the END_* values."""
     from .config import reach_report
     from .validation.geometry import resting_on
 

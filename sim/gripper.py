@@ -131,6 +131,7 @@ class VacuumGripper:
         p.changeConstraint(cid, maxForce=2000, physicsClientId=w.client)
         w.attached[self.robot] = (name, cid)
         w.carry_rel[self.robot] = (rel_pos, rel_R)
+        w.unfastened.add(name)
         if self.faults is not None:
             self.faults.grasped(self.robot, name, w.time)
         return True

@@ -214,6 +214,9 @@ class World:
             for held in spec.holds:
                 self._holders.setdefault(held, []).append(spec.name)
         self.attached: dict[str, tuple[str, int]] = {}  # robot -> (object, constraint)
+        # fasteners picked up at least once: a screw taken out stays out, even if it falls again (a robot going
+        # down with it on its cup drops it outside the tray, where nobody takes it; its cable is free)
+        self.unfastened: set[str] = set()
         # robot -> held object's pose in the tool frame: carried objects follow the cup rigidly every physics
         # step (a constraint against a teleported kinematic arm lags and lets a big cover swing loose)
         self.carry_rel: dict[str, tuple[np.ndarray, np.ndarray]] = {}
@@ -250,7 +253,7 @@ class World:
 
     def is_fastened(self, name: str) -> bool:
         """Still held down by a fastener that has not been picked up."""
-        return any(not self.is_grasped_or_removed(h) for h in self._holders.get(name, ()))
+        return any(h not in self.unfastened and not self.is_grasped_or_removed(h) for h in self._holders.get(name, ()))
 
     def is_grasped_or_removed(self, name: str) -> bool:
         return self.objects[name].removed or any(obj == name for obj, _ in self.attached.values())

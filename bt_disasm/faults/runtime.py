@@ -249,8 +249,9 @@ class FaultRuntime:
         only_down = [n for n in only_down_can_take(sv.cell, sv.pack, set(inj.down)) if not in_right_bin(n)]
         only_down += [n for n in self.kept_by_down.values() if n not in only_down and not in_right_bin(n)]  # on a down robot's cup
         blocked = [n for n in self.left_to_down() if n not in only_down and not in_right_bin(n)]  # a downed robot is in the way
+        dropped = [n for n in self.dropped_outside if not in_right_bin(n)]  # where no camera looks
         under = [n for n in covered_by(sv.pack, only_down + blocked) if n not in only_down + blocked and not in_right_bin(n)]
-        left = only_down + blocked + under
+        left = only_down + blocked + under + [n for n in dropped if n not in only_down + blocked + under]
         down = ", ".join(sorted(inj.down))
         for f in inj.injected:
             if f.kind == "robot_down":
@@ -263,13 +264,15 @@ class FaultRuntime:
                     extra.append(f"the others left {', '.join(blocked)} to {down} (in their way, or out of the others' reach)")
                 if under:
                     extra.append(f"under those: {', '.join(under)}")
+                if dropped:
+                    extra.append(f"dropped outside the tray: {', '.join(dropped)}")
                 if missed:
                     extra.append(f"the others did not finish {', '.join(missed)}")
                 if extra:
                     f.detail = f.detail.split("; ")[0] + "; " + "; ".join(extra)
             else:
                 f.outcome = "recovered" if f.object is not None and in_right_bin(f.object) else "not recovered"
-        return faults_block(inj, only_down, [n for n in self.dropped_outside if not in_right_bin(n)], blocked, under)
+        return faults_block(inj, only_down, dropped, blocked, under)
 
 
 def faults_block(injector: FaultInjector | None, left: list[str] | None = None, dropped: list[str] | None = None,

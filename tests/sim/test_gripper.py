@@ -187,3 +187,20 @@ def test_a_release_with_clearance_starts_the_object_clear_of_the_cup_and_at_rest
     w.step(1 / 30)
     assert not p.getContactPoints(r.body, body, physicsClientId=w.client)
     assert w.object_pose("Screw_1")[0][2] < after[2] - 0.001  # falling
+
+
+def test_a_screw_taken_out_frees_its_cable_even_if_it_falls_back(world):
+    """A robot that goes down with a screw on its cup drops it where nobody takes it again (outside the tray):
+    the cable it held is free all the same, as a screw once out stays out."""
+    w = world
+    _without_cover(w)
+    held = next(h for o in w.objects.values() for h in o.spec.holds)
+    holders = [o.spec.name for o in w.objects.values() if held in o.spec.holds]
+    g = VacuumGripper(w, "ur10_1")
+    for i, holder in enumerate(holders):
+        assert w.is_fastened(held)
+        pos, top = _top(w, holder)
+        _move_tool(w, "ur10_1", np.array([pos[0], pos[1], top + 0.002]))
+        assert g.attach(holder)
+        assert g.release() == holder and not w.objects[holder].removed  # it falls back where it was
+    assert not w.is_fastened(held)
