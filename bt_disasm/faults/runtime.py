@@ -86,6 +86,8 @@ class FaultRuntime:
         self.sv, self.injector, self.dt = services, injector, dt
         self.dropped_outside: list[str] = []  # dropped where no camera looks (by a robot going down)
         self.kept_by_down: dict[str, str] = {}  # robot gone down -> what its cup kept (it would have landed on the pack)
+        self.deferred_drops: dict[str, float] = {}  # robot gone down -> when its committed motion ends (then it lets go)
+        self.down_records: dict[str, Any] = {}  # robot gone down -> its fault record
 
     @classmethod
     def attach(cls, services: Services, injector: FaultInjector, dt: float) -> FaultRuntime:
@@ -121,6 +123,12 @@ class FaultRuntime:
         now = sv.world.time
         for robot in inj.due_down(now):
             self._robot_down(robot, now)
+        for robot, t in list(self.deferred_drops.items()):
+            if now >= t:
+                del self.deferred_drops[robot]
+                f = self.down_records[robot]
+                f.detail += "; at its end" + self._let_go(robot, now)
+                sv.log("ERROR", str(f))
         for robot, s in list(inj.pending_slips.items()):
             if sv.grippers[robot].held != s.object:
                 inj.pending_slips.pop(robot)  # dropped in its bin (or lost otherwise) before it could slip
@@ -222,24 +230,47 @@ class FaultRuntime:
         # slips: over the pack it falls only where it lands flat (on clear floor, or a cover on the tray's walls); where it
         # would land on the pack (tilted on a stack, where no cup can take it again) the vacuum keeps it
         held = sv.grippers[robot].held
-        dropped = None
-        if held is not None:
-            pos, _ = sv.world.object_pose(held)
-            if not sv.pack.over_tray(pos[0], pos[1]) or self._spans_tray(held):
-                dropped = self._drop_held(robot, now)  # outside the tray, or a cover: it lands on the tray's walls
-            elif self._floor_below(held, pos[2] - sv.world.objects[held].spec.half_height):
-                dropped = self._drop_held(robot, now, onto_floor=True)
-            else:
-                self.kept_by_down[robot] = held
+        deferred = held is not None and self._cup_comes_down(robot, now)
+        if deferred:
+            # the cup would come down after what it let go of: it lets go where its committed motion ends
+            self.deferred_drops[robot] = sv.world.robots[robot].controller.busy_until
+        what = f", holding {held} to the end of its committed motion" if deferred else self._let_go(robot, now)
         sv.reservations.release_claims(robot, now)
         sv.reservations.release_zones(robot, now, at_home=True)
         sv.motion.scene.release(robot)
         sv.removals.aborted(robot)
         sv.coordinator.robot_down(robot, now)
         self.injector.pending_slips.pop(robot, None)
-        what = f", dropping {dropped}" if dropped else (f", still holding {held}" if robot in self.kept_by_down else "")
         f = self.injector.record("robot_down", now, robot, None, f"out of service from t={now:.1f} s" + what)
+        self.down_records[robot] = f
         sv.log("ERROR", str(f))
+
+    def _let_go(self, robot: str, now: float) -> str:
+        """A robot gone down lets go of what it holds where a slip may fall (flat on clear tray floor), of a
+        cover (onto the tray's walls), or outside the tray; elsewhere over the pack its cup keeps it. Returns
+        what happened, for the fault's detail."""
+        sv = self.sv
+        held = sv.grippers[robot].held
+        if held is None:
+            return ""
+        pos, _ = sv.world.object_pose(held)
+        if not sv.pack.over_tray(pos[0], pos[1]) or self._spans_tray(held):
+            return f", dropping {self._drop_held(robot, now)}"  # outside the tray, or a cover: it lands on the tray's walls
+        if self._floor_below(held, pos[2] - sv.world.objects[held].spec.half_height):
+            return f", dropping {self._drop_held(robot, now, onto_floor=True)}"
+        self.kept_by_down[robot] = held
+        return f", still holding {held}"
+
+    def _cup_comes_down(self, robot: str, now: float) -> bool:
+        """Does the motion ``robot`` has committed bring its cup lower than it is now (an arm lowering a
+        cover into its bin)? What the cup let go of would fall just ahead of it, and the cup would hit it."""
+        ctrl = self.sv.world.robots[robot].controller
+        if ctrl.busy_until <= now:
+            return False
+        kin = self.sv.motion.scene.arms[robot].kin
+        ts = np.linspace(now, ctrl.busy_until, max(2, int(np.ceil((ctrl.busy_until - now) / 0.05)) + 1))
+        z = np.array([kin.tool_pose(q)[2, 3] for q in ctrl.q_many(ts)])
+        return bool(np.any(z[1:] < z[0] - 0.002))
 
     # ------------------------------------------------------------------ the end of the run
     def report(self, in_right_bin) -> dict:

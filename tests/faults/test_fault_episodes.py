@@ -13,7 +13,8 @@ V1 = {s: str(Path(__file__).resolve().parents[1] / "data" / "v1packs" / f"genera
 
 
 def _run(**kw) -> dict:
-    return run_episode(RunOptions(cell=kw.pop("cell", "ur10_x2"), perception="oracle", seed=0, time_limit_s=300.0, **kw))
+    kw.setdefault("seed", 0)
+    return run_episode(RunOptions(cell=kw.pop("cell", "ur10_x2"), perception="oracle", time_limit_s=300.0, **kw))
 
 
 def test_grasp_failures_are_regrasped_and_every_object_reaches_its_bin():
@@ -94,15 +95,14 @@ def test_the_recording_shows_every_fault(tmp_path):
     assert all("fault: grasp" in t for t in texts)
 
 
-def test_what_a_downed_robot_stands_in_the_way_of_is_left_and_named_and_the_run_ends():
-    # generated:0: ur10_1 goes down lifting the cover at t=5.4 s and drops it on the tray's walls, turned: the cup
-    # of ur10_2 could lift it only past ur10_1's base. ur10_2 used to wait on ur10_1 until the stall watchdog
-    r = _run(pack="generated:0", faults="robot_down=ur10_1@0-60")
-    assert r["stall"] is None and r["end"] == "tree" and r["sim_time_s"] < 30.0 and r["collisions"] == 0
-    assert r["faults"]["left_to_down_robots"] == ["Battery_Top"]
-    under = set(r["faults"]["under_what_down_robots_left"])
-    assert under == {o["name"] for o in r["objects"]} - {"Battery_Top"}
+def test_a_screw_a_downed_robot_drops_outside_the_tray_is_named_and_its_cable_is_taken():
+    # generated:3 seed 2: ur10_2 goes down at 25.8 s carrying Screw_1 to its bin and drops it outside the tray. The
+    # cable it held stayed fastened (the screw was neither on a cup nor removed) and ur10_1 tried it until the
+    # stall watchdog; a screw once taken out stays out
+    r = _run(pack="generated:3", seed=2, faults="robot_down=ur10_2@0-60")
+    assert r["stall"] is None and r["collisions"] == 0
+    assert r["faults"]["dropped_outside_tray"] == ["Screw_1"]
     reasons = {o["name"]: o["reason"] for o in r["objects"]}
-    assert reasons["Battery_Top"] == "robot down" and {reasons[n] for n in under} == {"covered"}
+    assert [n for n, why in reasons.items() if why is not None] == ["Screw_1"]  # the cable it held is in its bin
     (down,) = r["faults"]["injected"]
-    assert down["outcome"] == "recovered" and "the others left Battery_Top to ur10_1" in down["detail"]
+    assert down["outcome"] == "recovered" and "dropped outside the tray: Screw_1" in down["detail"]
