@@ -330,21 +330,15 @@ def faults_block(injector: FaultInjector | None, left: list[str] | None = None, 
 def covered_by(pack: PackConfig, names: list[str]) -> list[str]:
     """What ``names`` cover, fasten or rest on, directly or through others (the pack file's covers/holds, and
     stacks: an object under another's footprint, its top at the other's bottom)."""
-    from bt_disasm.validation.geometry import resting_on
+    from bt_disasm.validation.geometry import must_go_before, resting_on
 
-    on = resting_on(pack)
-    by_name = {o.name: o for o in pack.objects}
-
-    def below(o) -> list[str]:
-        return [x.name for x in pack.objects if x.name != o.name] if "*" in o.covers else [*o.covers, *o.holds, *on[o.name]]
+    on, before = resting_on(pack), must_go_before(pack)
+    under = {o.name: [n for n, first in before.items() if o.name in first] + on[o.name] for o in pack.objects}
 
     out: list[str] = []
     todo = list(names)
     while todo:
-        o = by_name.get(todo.pop())
-        if o is None:
-            continue
-        for n in below(o):
+        for n in under.get(todo.pop(), ()):
             if n not in out and n not in names:
                 out.append(n)
                 todo.append(n)
