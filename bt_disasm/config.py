@@ -112,6 +112,13 @@ class CellConfig:
     def has_bin(self, robot: str, object_class: str) -> bool:
         return any(b.object_class == object_class and b.robot == robot for b in self.bins)
 
+    def bin_at(self, x: float, y: float) -> BinConfig | None:
+        """The bin whose inside is under the point (x, y) in the world frame, or None."""
+        for b in self.bins:
+            if abs(x - b.center[0]) <= b.size[0] / 2 and abs(y - b.center[1]) <= b.size[1] / 2:
+                return b
+        return None
+
 
 @dataclass(frozen=True)
 class ObjectSpec:

@@ -299,10 +299,8 @@ class Episode:
     def object_in_bin(self, name: str) -> str | None:
         """The bin that holds object ``name`` now (ground truth), or None."""
         pos, _ = self.world.object_pose(name)
-        for b in self.cell.bins:
-            if abs(pos[0] - b.center[0]) <= b.size[0] / 2 and abs(pos[1] - b.center[1]) <= b.size[1] / 2 and pos[2] <= b.size[2] + 0.02:
-                return b.name
-        return None
+        b = self.cell.bin_at(pos[0], pos[1])
+        return b.name if b is not None and pos[2] <= b.size[2] + 0.02 else None
 
     def report(self) -> dict:
         sv = self.services

@@ -16,6 +16,18 @@ def test_every_object_is_within_reach_of_some_robot(cell):
     assert all(reach.values()), [o for o, r in reach.items() if not r]
 
 
+@pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"])
+def test_bin_at_finds_each_bin_by_its_inside_and_nothing_between(cell):
+    c = load_cell(cell)
+    for b in c.bins:
+        x, y = b.center
+        hx, hy = b.size[0] / 2, b.size[1] / 2
+        assert c.bin_at(x, y) == b
+        assert c.bin_at(x + 0.99 * hx, y - 0.99 * hy) == b
+        assert c.bin_at(x + hx + 0.01, y) != b and c.bin_at(x, y - hy - 0.01) != b
+    assert c.bin_at(0.0, 0.0) is None  # the tray's centre
+
+
 @pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x3", "ur10_x4"])
 def test_cell_completes_the_pack(tmp_path, cell):
     out = tmp_path / "r.json"

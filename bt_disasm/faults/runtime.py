@@ -7,7 +7,8 @@
   again), and takes a robot out of service at its time (it takes no new work, its claims,
   zones and pick corridor are given back, the motion it committed runs to its end, and the coordinator never
   asks it to yield again). What it holds falls only where a slip may (flat on clear floor), onto the tray's walls
-  (a cover) or outside the tray; where it would land on the pack the cup keeps it.
+  (a cover) or outside the tray; where it would land on the pack, or in a bin of another class, the cup keeps
+  it.
 - ``FaultRuntime.report`` fills in each fault's outcome from ground truth at the end.
 
 Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
@@ -247,13 +248,18 @@ class FaultRuntime:
 
     def _let_go(self, robot: str, now: float) -> str:
         """A robot gone down lets go of what it holds where a slip may fall (flat on clear tray floor), of a
-        cover (onto the tray's walls), or outside the tray; elsewhere over the pack its cup keeps it. Returns
-        what happened, for the fault's detail."""
+        cover (onto the tray's walls), or outside the tray but over a bin of another class; elsewhere over the
+        pack, and over a wrong bin, its cup keeps it. Returns what happened, for the fault's detail."""
         sv = self.sv
         held = sv.grippers[robot].held
         if held is None:
             return ""
         pos, _ = sv.world.object_pose(held)
+        under = sv.cell.bin_at(pos[0], pos[1])
+        if under is not None and under.object_class != sv.world.objects[held].spec.object_class:
+            # over a bin of another class: let go and it is sorted wrong, where nobody takes it out again
+            self.kept_by_down[robot] = held
+            return f", still holding {held} (over {under.name}, a bin for {under.object_class})"
         if not sv.pack.over_tray(pos[0], pos[1]) or self._spans_tray(held):
             return f", dropping {self._drop_held(robot, now)}"  # outside the tray, or a cover: it lands on the tray's walls
         if self._floor_below(held, pos[2] - sv.world.objects[held].spec.half_height):

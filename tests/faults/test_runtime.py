@@ -8,7 +8,7 @@ import numpy as np
 from bt_disasm.config import load_cell, load_pack
 from bt_disasm.coordination import CoordinationParams, Coordinator
 from bt_disasm.faults.injector import FaultInjector
-from bt_disasm.faults.runtime import covered_by, hidden_behind, live_work
+from bt_disasm.faults.runtime import FaultRuntime, covered_by, hidden_behind, live_work
 from bt_disasm.faults.spec import FaultSpec
 from bt_disasm.worldmodel import Track, WorldModel
 
@@ -72,3 +72,25 @@ def test_covered_by_follows_stacks():
     top = max(cells, key=lambda o: o.xyz[2])
     assert set(covered_by(pack, [top.name])) == {o.name for o in cells} - {top.name}
     assert covered_by(pack, [min(cells, key=lambda o: o.xyz[2]).name]) == []  # the bottom cell rests on the floor
+
+
+def test_a_downed_robot_over_a_bin_of_another_class_keeps_what_it_holds():
+    cell = load_cell("ur10_x2")
+    screw_bin = next(b for b in cell.bins if b.object_class == "screw")
+    cable_bin = next(b for b in cell.bins if b.object_class == "cable")
+    at = {}
+    world = SimpleNamespace(
+        object_pose=lambda name: (np.array([*at["xy"], 0.5]), np.array([0, 0, 0, 1.0])),
+        objects={"Cable_1": SimpleNamespace(spec=SimpleNamespace(object_class="cable"))},
+    )
+    dropped = []
+    sv = SimpleNamespace(cell=cell, world=world, grippers={"ur10_2": SimpleNamespace(held="Cable_1")},
+                         pack=SimpleNamespace(over_tray=lambda x, y, inset=0.0: False))
+    rt = FaultRuntime(sv, None, 1 / 30)
+    rt._drop_held = lambda robot, now, onto_floor=False: dropped.append(robot) or "Cable_1"
+    at["xy"] = screw_bin.center
+    assert rt._let_go("ur10_2", 9.0) == f", still holding Cable_1 (over {screw_bin.name}, a bin for screw)"
+    assert rt.kept_by_down == {"ur10_2": "Cable_1"} and dropped == []
+    rt.kept_by_down.clear()
+    at["xy"] = cable_bin.center  # its own class's bin: it falls in, sorted right
+    assert rt._let_go("ur10_2", 9.0) == ", dropping Cable_1" and dropped == ["ur10_2"] and rt.kept_by_down == {}
