@@ -22,9 +22,13 @@ from .world import World
 # generated:5, seed 2, with faults). 3 mm is more than that margin and less than any drop's clearance over a bin
 RELEASE_CLEAR_M = 0.003
 SEAL_DISTANCE_M = 0.008  # the cup seals when an object surface is this close to the suction plane
-# where the face feels (tool frame offsets, the face's plane; the tool points down): the centre and two rings
+# two surfaces this close in height under the face are level: the cup seals on the one nearer its centre, not on
+# whatever edge its rim also covers (two screws 3 cm apart under a 44 mm cup: both heads are level with the face)
+LEVEL_M = 0.001
+# where the face feels (tool frame offsets, the face's plane; the tool points down): the centre and three rings,
+# the last at the rim (an 18 mm screw head beside the target can reach 1-2 mm under the rim and nowhere else)
 _FACE_POINTS = np.array([[0.0, 0.0, 0.0]] + [[f * CUP_RADIUS * np.cos(a), f * CUP_RADIUS * np.sin(a), 0.0]
-                                             for f, n in ((0.45, 6), (0.9, 8)) for a in np.arange(n) * 2 * np.pi / n])
+                                             for f, n in ((0.45, 6), (0.9, 8), (0.98, 16)) for a in np.arange(n) * 2 * np.pi / n])
 
 
 @dataclass
@@ -64,17 +68,24 @@ class VacuumGripper:
         return a[0] if a else None
 
     def sense(self, max_gap: float = SEAL_DISTANCE_M) -> str | None:
-        """The object whose surface is nearest the suction cup within ``max_gap`` (the contact sensor)."""
+        """The object whose surface is nearest the suction cup within ``max_gap`` (the contact sensor); of
+        surfaces level with it (within ``LEVEL_M``), the one nearest the cup's axis."""
         w = self.world
-        best, best_d = None, max_gap
+        tool_pos, tool_q = w.link_pose(self.robot, "tool_link")
+        axis = matrix_from_quat(tool_q)[:, 2]
+        near: list[tuple[float, float, str]] = []  # (gap, distance from the cup's axis, name)
         for name, o in w.objects.items():
             if o.removed:
                 continue
             pts = p.getClosestPoints(self._body, o.body, max_gap, linkIndexA=self._cup, physicsClientId=w.client)
-            for pt in pts:
-                if pt[8] <= best_d:
-                    best, best_d = name, pt[8]
-        return best
+            if pts:
+                pt = min(pts, key=lambda q: q[8])
+                v = np.asarray(pt[6]) - tool_pos
+                near.append((pt[8], float(np.linalg.norm(v - (v @ axis) * axis)), name))
+        if not near:
+            return None
+        gap = min(n[0] for n in near)
+        return min((n for n in near if n[0] <= gap + LEVEL_M), key=lambda n: (n[1], n[0]))[2]
 
     def face_surface(self, max_gap: float) -> float | None:
         """Height of the highest object surface straight under the cup's face within ``max_gap`` (None: nothing

@@ -204,3 +204,49 @@ def test_a_screw_taken_out_frees_its_cable_even_if_it_falls_back(world):
         assert g.attach(holder)
         assert g.release() == holder and not w.objects[holder].removed  # it falls back where it was
     assert not w.is_fastened(held)
+
+
+@pytest.fixture()
+def close_screws():
+    """generated:145 in the three-robot cell: three 18 mm screws 3 cm apart on one cable, under a 44 mm cup."""
+    w = World(load_cell("ur10_x3"), load_pack("generated:145"))
+    _without_cover(w)
+    yield w
+    w.close()
+
+
+def test_the_cup_seals_on_the_screw_under_its_centre_not_on_the_one_under_its_rim(close_screws):
+    """Over Screw_5, the rim of the cup also reaches over the edge of Screw_4 beside it, at the same height:
+    the sensor used to take whichever of the two level surfaces came out a hair nearer (Screw_4 here), and the
+    robot carried off the screw it had not aimed at, leaving its own target's track done."""
+    import pybullet as p
+
+    w = close_screws
+    g = VacuumGripper(w, "ur10_3")
+    s5, top5 = _top(w, "Screw_5")
+    s4, _ = _top(w, "Screw_4")
+    assert 0.028 < np.linalg.norm(s5[:2] - s4[:2]) < 0.032
+    _move_tool(w, "ur10_3", np.array([s5[0], s5[1], top5 + 0.004]))
+    # Screw_4 half a millimetre higher (within LEVEL_M: still level), so its edge is the nearest surface
+    body4 = w.objects["Screw_4"].body
+    p.resetBasePositionAndOrientation(body4, (s4 + [0, 0, 0.0005]).tolist(), p.getBasePositionAndOrientation(body4, physicsClientId=w.client)[1], physicsClientId=w.client)
+    assert g.sense() == "Screw_5" and g.attach("Screw_5") and g.held == "Screw_5"
+
+
+def test_the_face_feels_a_screw_head_under_its_rim(close_screws):
+    """A cup over the middle of a cable whose middle screw is out: the screws either side reach 1-2 mm under
+    the rim and nowhere nearer the centre. The face's rays must feel them there, or a guarded approach onto
+    the cable comes down on their edges (2 collisions on generated:145 in ur10_x3)."""
+    import pybullet as p
+
+    w = close_screws
+    g = VacuumGripper(w, "ur10_3")
+    s4, _ = _top(w, "Screw_4")
+    w.wake("Screw_4")
+    p.resetBasePositionAndOrientation(w.objects["Screw_4"].body, [0, 0, -2], [0, 0, 0, 1], physicsClientId=w.client)
+    w.objects["Screw_4"].removed = True
+    _, cable_top = _top(w, "Cable_2")
+    _, screw_top = _top(w, "Screw_5")
+    _move_tool(w, "ur10_3", np.array([s4[0], s4[1], screw_top + 0.003]))
+    assert g.face_surface(0.01) == pytest.approx(screw_top, abs=1e-3)
+    assert screw_top > cable_top + 0.01
