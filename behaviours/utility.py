@@ -62,8 +62,9 @@ class WorkRemains(DisasmBehaviour):
     def update(self) -> py_trees.common.Status:
         sv = self.sv
         unfinished = self.objects.unfinished()
-        if unfinished and sv.faults is not None and sv.faults.down:
-            # what only robots that are down could take is no work for anyone
+        if unfinished and (sv.faults is not None and sv.faults.down or self.coordinator.holdoffs.given_up):
+            # what only robots that are down could take, or what every robot has given up on until something
+            # is removed, is no work for anyone
             unfinished = live_work(sv, self.objects, unfinished, self.params.reach_fraction)
         if unfinished or self.objects.missing:  # missing: fell off a gripper, not found again yet
             return py_trees.common.Status.SUCCESS

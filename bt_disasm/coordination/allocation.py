@@ -130,14 +130,31 @@ def rank_candidates(
     priority = {c: i for i, c in enumerate(classes)}
     busy_at = [t.grasp_point[:2] for t in active if t.state in (TrackState.CLAIMED, TrackState.GRASPED) and t.owner != me.name]
     shoulder = me.shoulder
+    # what gates the policy (the paper's "nothing of a lower class while a higher one remains"): not what no
+    # robot can take (out of every reach, no bin for it, or every robot with a bin just failed to reach it: a
+    # "screw" seen where none can be would hold the whole line for ever)
+    sites = [me, *others]
+
+    def someone_may_take(t: Track) -> bool:
+        return any(
+            t.object_class in r.bin_classes
+            and np.linalg.norm(t.grasp_point - r.shoulder) <= reach_m
+            and not holdoffs.is_unreachable(r.name, t.id, now)
+            and not holdoffs.is_given_up(r.name, t.id)
+            for r in sites
+        )
+
+    gate = [t for t in active if someone_may_take(t)] or active
     out = []
     for t in active:
-        if t.state != TrackState.DETECTED or not policy.admits(t, active, priority):
+        if t.state != TrackState.DETECTED or not policy.admits(t, gate, priority):
             continue
         if holdoffs.is_unreachable(me.name, t.id, now):
             continue  # this robot just failed to reach it: try the next best one
         if holdoffs.is_held_by_down(me.name, t.id):
             continue  # only robots that went down stand in its way
+        if holdoffs.is_given_up(me.name, t.id):
+            continue  # failed from home again and again: not before something is removed
         if not include_blocked and holdoffs.is_blocked(me.name, t.id, now):
             continue  # other robots are in the way: try another one meanwhile
         if t.occluded or t.stale:

@@ -4,7 +4,9 @@ Why two kinds: ``blocked`` (only other robots were in the way) is still work in 
 is; ``unreachable`` (no way at all from here) is not. Expired entries are dropped as new ones come in.
 A third kind has no expiry: ``by_down``, a target only robots that went down for good stand in the way of, or one
 the robots still up failed to reach again and again while some are down. It lasts while the downed robots stand
-where they are (``moved`` ends it when one of them moves again).
+where they are (``moved`` ends it when one of them moves again). And ``given_up``: a target a robot failed to
+reach from home again and again, no robot in the way, with every robot up; it lasts until something is removed
+(``scene_changed``: what stood beside it may have been what kept the cup out).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ class HoldOffs:
     unreachable: dict[tuple[str, int], float] = field(default_factory=dict)
     by_down: dict[tuple[str, int], frozenset[str]] = field(default_factory=dict)  # (robot, track id) -> the downed robots in the way
     tries: dict[tuple[str, int], int] = field(default_factory=dict)  # (robot, track id) -> failures to reach it
+    given_up: set[tuple[str, int]] = field(default_factory=set)  # (robot, track id), until something is removed
 
     def hold_off(self, robot: str, track_id: int, until: float, now: float, blocked: bool) -> None:
         for table in (self.unreachable, self.blocked):
@@ -37,6 +40,20 @@ class HoldOffs:
 
     def is_held_by_down(self, robot: str, track_id: int) -> bool:
         return (robot, track_id) in self.by_down
+
+    def give_up(self, robot: str, track_id: int) -> None:
+        self.given_up.add((robot, track_id))
+
+    def is_given_up(self, robot: str, track_id: int) -> bool:
+        return (robot, track_id) in self.given_up
+
+    def scene_changed(self) -> list[tuple[str, int]]:
+        """Something was removed: the targets given up may be within reach now. Returns the ones that end."""
+        ended = sorted(self.given_up)
+        for k in ended:
+            self.tries.pop(k, None)
+        self.given_up.clear()
+        return ended
 
     def moved(self, robots: set[str]) -> list[tuple[str, int]]:
         """``robots`` (down) moved again: what only they stood in the way of may be free now. Returns the

@@ -28,6 +28,9 @@ class CoordinationParams:
     unreachable_hold_s: float = 3.0  # no way to reach it at all
     down_give_up_tries: float = 3  # with a robot down, a target a robot still up failed to reach from home this often is left to the
     # downed robots (the report names it): the robot that would have taken it is gone, retrying would wait for ever
+    give_up_tries: float = 3  # with every robot up, a target a robot failed to reach from home this often (no robot in the way)
+    # is left until something is removed: a "screw" seen on a tray wall's rim, or an object out of every cup's way in,
+    # would otherwise be retried until the watchdog ends the run
     # --- waiting on others' commitments
     conflict_retry_s: float = 0.3  # after a conflict with where another robot will rest, plan again this much later
     conflict_give_up_s: float = 20.0  # ... for at most this long

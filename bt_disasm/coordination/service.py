@@ -42,6 +42,7 @@ class Coordinator:
     down: set[str] = field(default_factory=set)  # robots stopped for good (an injected fault): they cannot yield
     fixed: set[str] = field(default_factory=set)  # down robots that stand still and wait on nobody: obstacles for now
     failed_at: dict[str, bytes] = field(default_factory=dict)  # robot -> the start from which it last failed to reach a target
+    _removed: int = 0  # objects removed at the last update (a change ends the targets given up)
 
     def __post_init__(self) -> None:
         if self.watchdog is None:
@@ -74,6 +75,15 @@ class Coordinator:
                 self.history.append((now, f"{robot} leaves #{track_id}: only {', '.join(sorted(blockers))} (down) stand in the way"))
             self.holdoffs.hold_for_good(robot, track_id, frozenset(blockers))
             return
+        if not blocked and from_home and not self.down:
+            key = (robot, track_id)
+            self.holdoffs.tries[key] = self.holdoffs.tries.get(key, 0) + 1
+            if self.holdoffs.tries[key] >= self.params.give_up_tries:
+                if not self.holdoffs.is_given_up(robot, track_id):
+                    self.history.append((now, f"{robot} leaves #{track_id} until something is removed: failed to reach it "
+                                              f"{self.holdoffs.tries[key]} times from home"))
+                self.holdoffs.give_up(robot, track_id)
+                return
         if not blocked and from_home and self.down and robot not in self.down:
             key = (robot, track_id)
             self.holdoffs.tries[key] = self.holdoffs.tries.get(key, 0) + 1
@@ -102,6 +112,12 @@ class Coordinator:
         """Has every robot of ``takers`` (the live robots that could take the track) left it because only
         downed robots stand in its way? Then it is nobody's work."""
         return bool(takers) and all(self.holdoffs.is_held_by_down(r, track_id) for r in takers)
+
+    def left_by_all(self, track_id: int, takers: list[str]) -> bool:
+        """Has every robot of ``takers`` left the track, to downed robots or given up until something is
+        removed? Then it is nobody's work now."""
+        h = self.holdoffs
+        return bool(takers) and all(h.is_held_by_down(r, track_id) or h.is_given_up(r, track_id) for r in takers)
 
     # ------------------------------------------------------------ polls from behaviours
     def yield_order(self, robot: str) -> YieldOrder | None:
@@ -141,6 +157,10 @@ class Coordinator:
         # a robot counts as at rest for the graph once it has stood still the bound: one that pauses for a
         # drop or a look between moves goes on by itself
         settled = {r for r, t in self.rest_since.items() if now - t >= p.yield_after_s}
+        if removed != self._removed:
+            self._removed = removed
+            if self.holdoffs.scene_changed():
+                said.append("something was removed: the targets given up are tried again")
         moving_down = self.down - at_rest
         if moving_down and self.holdoffs.moved(moving_down):
             said.append(f"{', '.join(sorted(moving_down))} (down) moved: what only they stood in the way of is tried again")

@@ -384,9 +384,10 @@ def live_takers(sv: Services, track: Track, reach_fraction: float) -> list[str]:
 
 def live_robot_can_take(sv: Services, track: Track, reach_fraction: float) -> bool:
     """Is ``track`` still work for the robots that are up? Not if none can reach it with a bin of its own, nor
-    if every one that could has left it because only downed robots stand in its way."""
+    if every one that could has left it (only downed robots stand in its way, or it has given it up until
+    something is removed)."""
     takers = live_takers(sv, track, reach_fraction)
-    return bool(takers) and not sv.coordinator.left_to_down(track.id, takers)
+    return bool(takers) and not sv.coordinator.left_by_all(track.id, takers)
 
 
 def live_work(sv: Services, model: Any, tracks: list[Track], reach_fraction: float) -> list[Track]:

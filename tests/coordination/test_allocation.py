@@ -88,3 +88,22 @@ def test_a_target_left_to_a_downed_robot_is_no_candidate():
     tracks = [_track(1, "leaf_cell", -0.2), _track(2, "leaf_cell", 0.0)]
     assert _rank(tracks, holdoffs=h, now=1e6) == [2]  # it has no expiry
     assert _rank(tracks, me=RIGHT, others=(LEFT,), holdoffs=h) == [2, 1]  # another robot may still try it
+
+
+def test_class_precedence_is_not_held_up_by_what_no_robot_can_take():
+    """A higher class that nobody can take does not stop the line: on generated:131 the alternating tree
+    stalled for good behind a "screw" seen where no cup could reach it (every robot failed to, over and over)."""
+    module = _track(1, "battery_module", -0.1)
+    ghost = _track(2, "screw", 0.0, z=0.12)
+    assert _rank([module, ghost], policy=ClassPrecedence()) == [2]
+    h = HoldOffs()
+    h.hold_off("left", 2, until=3.0, now=0.0, blocked=False)
+    assert _rank([module, ghost], policy=ClassPrecedence(), holdoffs=h) == []  # the other robot may yet take it
+    h.hold_off("right", 2, until=3.0, now=0.0, blocked=False)
+    assert _rank([module, ghost], policy=ClassPrecedence(), holdoffs=h) == [1]  # both failed: the module goes
+    assert _rank([module, ghost], policy=ClassPrecedence(), holdoffs=h, now=3.5) == [2]  # and it is tried again
+    far = _track(3, "screw", 2.5)  # out of every robot's reach
+    assert _rank([module, far], policy=ClassPrecedence()) == [1]
+    binless = _track(4, "screw", 0.0)
+    assert _rank([module, binless], policy=ClassPrecedence(), others=(RobotSite("right", RIGHT.base_xyz, ALL - {"screw"}),),
+                 me=RobotSite("left", LEFT.base_xyz, ALL - {"screw"})) == [1]

@@ -134,8 +134,31 @@ def test_with_a_robot_down_a_target_the_others_keep_failing_to_reach_is_left_to_
 def test_without_a_robot_down_failures_to_reach_only_hold_off_for_a_while():
     co = Coordinator(CoordinationParams(), ROBOTS)
     for k in range(10):
-        co.hold_off("ur10_2", 9, 4.0 * k, blocked=False)
+        co.hold_off("ur10_2", 9, 4.0 * k, blocked=False, from_home=False)
     assert not co.holdoffs.is_held_by_down("ur10_2", 9) and not co.holdoffs.is_unreachable("ur10_2", 9, 40.0)
+    assert not co.holdoffs.is_given_up("ur10_2", 9)  # from elsewhere than home: says little about the target
+
+
+def test_a_target_every_robot_keeps_failing_to_reach_from_home_is_left_until_something_is_removed():
+    """A "screw" seen on a tray wall's rim (generated:131, alternating tree): no cup can reach it, and retrying
+    every 3 s kept the run going until the watchdog ended it FAILURE with every object in its bin."""
+    co = Coordinator(CoordinationParams(), ROBOTS)
+    tries = int(co.params.give_up_tries)
+    for k in range(tries - 1):
+        co.hold_off("ur10_2", 9, 4.0 * k, blocked=False)
+        assert not co.holdoffs.is_given_up("ur10_2", 9) and co.holdoffs.is_unreachable("ur10_2", 9, 4.0 * k + 0.1)
+    co.hold_off("ur10_2", 9, 4.0 * tries, blocked=False)
+    assert co.holdoffs.is_given_up("ur10_2", 9)
+    assert not co.left_by_all(9, list(ROBOTS))  # ur10_1 may yet reach it
+    for k in range(tries):
+        co.hold_off("ur10_1", 9, 20.0 + 4.0 * k, blocked=False)
+    assert co.left_by_all(9, list(ROBOTS))  # nobody's work now: the run may end
+    co.update(40.0, set(ROBOTS), set(ROBOTS), 0)
+    assert co.left_by_all(9, list(ROBOTS))
+    co.update(41.0, set(ROBOTS), set(ROBOTS), 1)  # something was removed: what kept the cup out may be gone
+    assert not co.left_by_all(9, list(ROBOTS)) and not co.holdoffs.tries
+    co.hold_off("ur10_1", 9, 45.0, blocked=True, blockers=frozenset({"ur10_2"}))  # blocked by a robot: not a try
+    assert not co.holdoffs.tries
 
 
 def test_a_robot_may_not_wait_where_it_has_just_failed_to_reach_a_target():
