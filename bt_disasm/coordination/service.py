@@ -69,31 +69,27 @@ class Coordinator:
         stand where they are, when only such robots (``blockers``) are in the way (nobody will move them out of
         the way: waiting for them waits for ever), or when, with a robot down, this one has failed to reach it
         from home ``down_give_up_tries`` times (it was the downed robot's to take; a failure from elsewhere, a
-        posture wound round at a bin, says little about the target)."""
+        posture wound round at a bin, says little about the target). With every robot up, ``give_up_tries``
+        failures from home leave it until something is removed."""
         if blocked and blockers and set(blockers) <= self.fixed:
             if not self.holdoffs.is_held_by_down(robot, track_id):
                 self.history.append((now, f"{robot} leaves #{track_id}: only {', '.join(sorted(blockers))} (down) stand in the way"))
             self.holdoffs.hold_for_good(robot, track_id, frozenset(blockers))
             return
-        if not blocked and from_home and not self.down:
-            key = (robot, track_id)
-            self.holdoffs.tries[key] = self.holdoffs.tries.get(key, 0) + 1
-            if self.holdoffs.tries[key] >= self.params.give_up_tries:
-                if not self.holdoffs.is_given_up(robot, track_id):
-                    self.history.append((now, f"{robot} leaves #{track_id} until something is removed: failed to reach it "
-                                              f"{self.holdoffs.tries[key]} times from home"))
-                self.holdoffs.give_up(robot, track_id)
-                return
-        if not blocked and from_home and self.down and robot not in self.down:
-            key = (robot, track_id)
-            self.holdoffs.tries[key] = self.holdoffs.tries.get(key, 0) + 1
-            if self.holdoffs.tries[key] >= self.params.down_give_up_tries:
+        if not blocked and from_home and robot not in self.down:
+            h, key = self.holdoffs, (robot, track_id)
+            n = h.tries[key] = h.tries.get(key, 0) + 1
+            if self.down and n >= self.params.down_give_up_tries:
                 # the robots that are up cannot reach it, so retrying waits for ever; ended when a downed robot
                 # moves (it may have stood in the way of the plan)
-                if not self.holdoffs.is_held_by_down(robot, track_id):
-                    self.history.append((now, f"{robot} leaves #{track_id}: failed to reach it {self.holdoffs.tries[key]} times with "
-                                              f"{', '.join(sorted(self.down))} down"))
-                self.holdoffs.hold_for_good(robot, track_id, frozenset(self.down))
+                if not h.is_held_by_down(robot, track_id):
+                    self.history.append((now, f"{robot} leaves #{track_id}: failed to reach it {n} times with {', '.join(sorted(self.down))} down"))
+                h.hold_for_good(robot, track_id, frozenset(self.down))
+                return
+            if not self.down and n >= self.params.give_up_tries:
+                if not h.is_given_up(robot, track_id):
+                    self.history.append((now, f"{robot} leaves #{track_id} until something is removed: failed to reach it {n} times from home"))
+                h.give_up(robot, track_id)
                 return
         secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
         self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked)
