@@ -95,14 +95,15 @@ def test_the_recording_shows_every_fault(tmp_path):
     assert all("fault: grasp" in t for t in texts)
 
 
-def test_a_screw_a_downed_robot_drops_outside_the_tray_is_named_and_its_cable_is_taken():
-    # generated:3 seed 2: ur10_2 goes down at 25.8 s carrying Screw_1 to its bin and drops it outside the tray. The
-    # cable it held stayed fastened (the screw was neither on a cup nor removed) and ur10_1 tried it until the
-    # stall watchdog; a screw once taken out stays out
+def test_a_screw_a_downed_robot_holds_over_a_wrong_bin_stays_on_its_cup_and_its_cable_is_taken():
+    # generated:3 seed 2: ur10_2 goes down at 25.8 s carrying Screw_1 over a leaf-cell bin on its way to the screw
+    # bin. Let go there, the screw went into the wrong bin; it stays on the cup. Before a screw once taken out
+    # stayed out, the cable it held stayed fastened and ur10_1 tried it until the stall watchdog
     r = _run(pack="generated:3", seed=2, faults="robot_down=ur10_2@0-60")
     assert r["stall"] is None and r["collisions"] == 0
-    assert r["faults"]["dropped_outside_tray"] == ["Screw_1"]
-    reasons = {o["name"]: o["reason"] for o in r["objects"]}
-    assert [n for n, why in reasons.items() if why is not None] == ["Screw_1"]  # the cable it held is in its bin
+    assert r["faults"]["dropped_outside_tray"] == [] and r["faults"]["only_down_robots_can_take"] == ["Screw_1"]
+    reasons = {o["name"]: (o["reason"], o["held_by"]) for o in r["objects"] if o["reason"] is not None}
+    assert reasons == {"Screw_1": ("held", "ur10_2")}  # the cable it held is in its bin
+    assert not any(o["bin"] and not o["in_correct_bin"] for o in r["objects"])  # nothing in a wrong bin
     (down,) = r["faults"]["injected"]
-    assert down["outcome"] == "recovered" and "dropped outside the tray: Screw_1" in down["detail"]
+    assert down["outcome"] == "recovered" and "still holding Screw_1 (over cell_bin_2, a bin for leaf_cell)" in down["detail"]
