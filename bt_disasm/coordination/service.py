@@ -107,13 +107,13 @@ class Coordinator:
     def left_to_down(self, track_id: int, takers: list[str]) -> bool:
         """Has every robot of ``takers`` (the live robots that could take the track) left it because only
         downed robots stand in its way? Then it is nobody's work."""
-        return bool(takers) and all(self.holdoffs.is_held_by_down(r, track_id) for r in takers)
+        return self.left_by_all(track_id, takers, down_only=True)
 
-    def left_by_all(self, track_id: int, takers: list[str]) -> bool:
-        """Has every robot of ``takers`` left the track, to downed robots or given up until something is
-        removed? Then it is nobody's work now."""
+    def left_by_all(self, track_id: int, takers: list[str], down_only: bool = False) -> bool:
+        """Has every robot of ``takers`` left the track, to downed robots or (unless ``down_only``) given up
+        until something is removed? Then it is nobody's work now."""
         h = self.holdoffs
-        return bool(takers) and all(h.is_held_by_down(r, track_id) or h.is_given_up(r, track_id) for r in takers)
+        return bool(takers) and all(h.is_held_by_down(r, track_id) or (not down_only and h.is_given_up(r, track_id)) for r in takers)
 
     # ------------------------------------------------------------ polls from behaviours
     def yield_order(self, robot: str) -> YieldOrder | None:

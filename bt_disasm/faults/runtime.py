@@ -248,8 +248,8 @@ class FaultRuntime:
 
     def _let_go(self, robot: str, now: float) -> str:
         """A robot gone down lets go of what it holds where a slip may fall (flat on clear tray floor), of a
-        cover (onto the tray's walls), or outside the tray but over a bin of another class; elsewhere over the
-        pack, and over a wrong bin, its cup keeps it. Returns what happened, for the fault's detail."""
+        cover (onto the tray's walls), or outside the tray; elsewhere over the pack, and over a bin of another
+        class, its cup keeps it. Returns what happened, for the fault's detail."""
         sv = self.sv
         held = sv.grippers[robot].held
         if held is None:
