@@ -44,7 +44,7 @@ for im in images:
     nets.append(perc.last_timing["net_ms"])
 print(json.dumps({"frames": len(images), "ms_median": statistics.median(ts) * 1e3, "ms_p95": sorted(ts)[int(0.95 * (len(ts) - 1))] * 1e3,
                   "cpu_ms_median": statistics.median(cpu) * 1e3,
-                  "net_ms_median": statistics.median(nets), "threads": __import__("torch").get_num_threads()}))
+                  "net_ms_median": statistics.median(nets), "backend": perc.backend}))
 ep.close()
 """
 

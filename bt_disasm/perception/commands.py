@@ -252,7 +252,7 @@ def _train_cmd(args: argparse.Namespace) -> int:
             record.setdefault("final_metrics_more", []).append(metrics)
         save_weights(net, out, record)
         _print_report(console, metrics)
-    console.print(f"weights: {out} ({out.stat().st_size / 1e6:.2f} MB), record: {out.with_suffix('.json')}, log: {log_path}")
+    console.print(f"weights: {out} ({out.stat().st_size / 1e6:.2f} MB), ONNX graph: {out.with_suffix('.onnx')}, record: {out.with_suffix('.json')}, log: {log_path}")
     return 0
 
 
@@ -309,7 +309,7 @@ def _print_report(console: Console, report: dict) -> None:
     g = report["grasp_error_mm"]
     console.print(
         f"grasp-point error: median {g['median']} mm, p95 {g['p95']} mm (n={g['n']}; oracle {g['oracle_median']} / {g['oracle_p95']} mm)   "
-        f"{report['ms_per_frame']} ms/frame (p95 {report['ms_per_frame_p95']}; with detections {report.get('ms_per_frame_with_detections')})   load {report['load_s']} s"
+        f"{report['ms_per_frame']} ms/frame (p95 {report['ms_per_frame_p95']}; with detections {report.get('ms_per_frame_with_detections')})   load {report['load_s']} s ({report.get('backend')})"
     )
     if report.get("ms_parts"):
         console.print("time per frame, medians: " + ", ".join(f"{k.removesuffix('_ms')} {v} ms" for k, v in report["ms_parts"].items()))
@@ -342,10 +342,12 @@ def _eval_cmd(args: argparse.Namespace) -> int:
 
         ds = load_dataset(folder, limit=args.limit)
     try:
-        perc = LearnedPerception(weights=args.weights, threads=args.threads if args.threads is not None else auto_threads())
+        perc = LearnedPerception(weights=args.weights, threads=args.threads if args.threads is not None else auto_threads(), backend=args.backend)
     except FileNotFoundError as e:
         err.print(f"[red]{e}[/red]")
         return 2
+    if perc.backend_note:
+        err.print(f"[yellow]{perc.backend_note}[/yellow]")
     with _progress(err, args.quiet) as prog:
         task = prog.add_task("evaluating", total=len(ds), info="")
         report = evaluate(perc, ds, lambda n: prog.advance(task, n))
@@ -358,11 +360,23 @@ def _eval_cmd(args: argparse.Namespace) -> int:
     return 0 if not bad else 1
 
 
+def _export_cmd(args: argparse.Namespace) -> int:
+    from .learned.network import export_onnx
+
+    err = Console(stderr=True)
+    if not Path(args.weights).is_file():
+        err.print(f"[red]no weights at {args.weights}[/red]")
+        return 2
+    out = export_onnx(args.weights, args.out)
+    Console().print(f"ONNX graph: {out} ({out.stat().st_size / 1e6:.2f} MB), exported from {args.weights}")
+    return 0
+
+
 def auto_threads() -> int:
-    """Torch threads for a perception process: the cores that the 1-minute load average leaves free, less one for
-    everything else the process does, at most 4, at least 1. Why: torch's threads spin while they wait, and on a
-    machine shared with other processes more threads than free cores collapse (2 threads on this 2-core machine
-    with one other process: 439 ms per frame; 1 thread: 29 ms)."""
+    """The network's threads for a perception process: the cores that the 1-minute load average leaves free, less
+    one for everything else the process does, at most 4, at least 1. Why: torch's threads spin while they wait
+    (ONNX Runtime's are told not to), and on a machine shared with other processes more threads than free cores
+    collapse (torch, 2 threads on this 2-core machine with one other process: 439 ms per frame; 1 thread: 29 ms)."""
     n = os.cpu_count() or 1
     try:
         load = os.getloadavg()[0]
@@ -446,12 +460,22 @@ def register(sub) -> None:
     )
     e.add_argument(
         "--threads", type=int, default=None,
-        help="torch threads (default: the cores the load average leaves free, less one, at most 4, at least 1: a thread count "
+        help="the network's threads (default: the cores the load average leaves free, less one, at most 4, at least 1: a thread count "
         "that does not collapse when the machine is shared; episodes use 1)",
+    )
+    e.add_argument(
+        "--backend", choices=("auto", "onnx", "torch"), default="auto",
+        help="where the network runs: ONNX Runtime (auto: when the graph beside the weights was exported from them, as in "
+        "episodes) or torch",
     )
     e.add_argument("--report", default=None, help="JSON report path; plots are written next to it")
     e.add_argument("--quiet", action="store_true")
     e.set_defaults(func=_eval_cmd)
+
+    x = ps.add_parser("export", help="write the ONNX graph that episodes run, next to the weights (train does it too)")
+    x.add_argument("--weights", default="assets/models/segnet_rgbd.pt", help="the weights to export")
+    x.add_argument("--out", default=None, help="where to write it (default: the weights' path with .onnx)")
+    x.set_defaults(func=_export_cmd)
 
 
 __all__ = ["register"]

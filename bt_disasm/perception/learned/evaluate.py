@@ -266,6 +266,7 @@ def evaluate(
         "ms_parts": {k: round(float(np.median(v)), 2) for k, v in parts.items()},
         "ms_per_frame_with_detections_p95": round(float(np.percentile(ms, 95)), 2),
         "load_s": round(float(getattr(perception, "load_s", float("nan"))), 3),
+        "backend": getattr(perception, "backend", None),
         "_plots": {"shown": shown, "scored": scored, "n_targets": n_targets.tolist()},
     }
     return report

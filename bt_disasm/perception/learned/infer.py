@@ -7,26 +7,21 @@ deterministic, costs about a millisecond, and splits rows and stacks of identica
 
 from __future__ import annotations
 
-import hashlib
 import json
-import os
 import time
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
-import torch
-import torch.nn.functional as F
-from torch import nn
 
 from bt_disasm.resources import asset_path
 from bt_disasm.sim.camera import CameraImage
 
 from ..detection import Detection, detection_from_mask
 from .dataset import CLASSES
-from .model import SegNet, height_map, make_input
+from .inputs import height_map, make_input
+from .runtime import open_runner
 
 DEFAULT_WEIGHTS = "models/segnet_rgbd.pt"
 MIN_SEED_PIXELS = 4
@@ -69,38 +64,6 @@ def postprocess_path(weights: Path) -> Path:
 def load_postprocess(weights: Path) -> dict:
     p = postprocess_path(weights)
     return json.loads(p.read_text()) if p.is_file() else {}
-
-
-def build_model(weights: str | Path | None = None, state: dict | None = None) -> tuple[SegNet, dict]:
-    path = Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS)
-    record = load_record(path) if state is None else {}
-    if state is None:
-        if not path.is_file():
-            raise FileNotFoundError(f"no model weights at {path}; train them with: bt-disasm perception train")
-        state = torch.load(path, map_location="cpu", weights_only=True)
-    state = dict(state)
-    width = int(state.pop("_width").item()) if "_width" in state else int(record.get("model", {}).get("width", 16))
-    net = SegNet(width)
-    net.load_state_dict({k: v.float() for k, v in state.items()})
-    return net.eval(), record
-
-
-class _Decoded(nn.Module):
-    """The net plus the per-pixel decoding, so it runs inside the traced graph on channels-last data: the
-    class map at full resolution (uint8, 0 = background), the boundary mask, and the softmax probability of
-    each pixel's class at 1/2 resolution (only instance scores use it: a quarter of the work)."""
-
-    def __init__(self, net: SegNet):
-        super().__init__()
-        self.net = net
-
-    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        half = self.net.half_logits(x)
-        y = F.interpolate(half, size=x.shape[-2:], mode="bilinear", align_corners=False)[0]
-        cls = y[:-1].argmax(0)
-        lg = half[0, :-1]
-        prob = 1.0 / torch.exp(lg - lg.max(0, keepdim=True)[0]).sum(0)
-        return cls.to(torch.uint8), prob, y[-1] > 0
 
 
 def instances_from_output(
@@ -332,44 +295,6 @@ def _joined_by_occluder(A: dict, B: dict, hull: np.ndarray, lab: np.ndarray, hei
     return explained > 0 and n_between - explained <= MERGE_MAX_UNEXPLAINED * int(np.count_nonzero(inside))
 
 
-def trace_cache_dir() -> Path:
-    """Where frozen traces of the network are kept (``BT_DISASM_CACHE``, else ``~/.cache/bt_disasm``)."""
-    return Path(os.environ.get("BT_DISASM_CACHE") or Path.home() / ".cache" / "bt_disasm")
-
-
-def traced_model(eager: nn.Module, image_size: tuple[int, int], weights: Path) -> tuple[torch.jit.ScriptModule, bool]:
-    """The frozen TorchScript trace of ``eager`` for one input size, and whether it came from the cache.
-
-    Why a cache: tracing and freezing cost about a second at every start, loading a saved trace some 10 ms;
-    the trace is the same computation, so detections do not change. The key covers the weights' bytes, the
-    torch version and the size; a cache that cannot be read or written only costs the trace."""
-    key = hashlib.sha256(weights.read_bytes()).hexdigest()[:16] if weights.is_file() else "noweights"
-    name = f"segnet_{key}_torch{torch.__version__.replace('+', '_')}_{image_size[0]}x{image_size[1]}.pt"
-    path = trace_cache_dir() / name
-    example = torch.zeros(1, 5, *image_size).contiguous(memory_format=torch.channels_last)
-    with torch.inference_mode(), warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)  # torch.jit.load/save: "deprecated, use torch.export"
-        if path.is_file():
-            try:
-                net = torch.jit.load(str(path), map_location="cpu")
-                net(example)
-                return net, True
-            except Exception:  # noqa: BLE001 - a stale or broken cache entry: trace again
-                pass
-        net = torch.jit.freeze(torch.jit.trace(eager, example))
-        net(example)  # first call optimises the graph
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", DeprecationWarning)
-            torch.jit.save(net, str(tmp))
-        os.replace(tmp, path)  # atomic: episodes in parallel may write it at once
-    except OSError:
-        pass
-    return net, False
-
-
 class LearnedPerception:
     """Instance segmentation by the shipped model; same interface as OraclePerception.
 
@@ -390,23 +315,24 @@ class LearnedPerception:
         image_size: tuple[int, int] = (240, 320),
         min_top_width: dict[str, float] | None = None,
         min_top_z: dict[str, float] | None = None,
+        backend: str = "auto",
     ):
         t0 = time.perf_counter()
-        if threads is not None:
-            torch.set_num_threads(threads)
+        wpath = Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS)
+        if not wpath.is_file():
+            raise FileNotFoundError(f"no model weights at {wpath}; train them with: bt-disasm perception train")
         self.robot_bodies = set(robot_bodies)
         self.score_threshold = score_threshold
-        net, self.record = build_model(weights)
+        self.record = load_record(wpath)
         self.classes = tuple(self.record.get("classes", CLASSES))
         # narrowest plausible top face per class, measured on the training set (evaluate.size_prior)
-        self.postprocess = load_postprocess(Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS))
+        self.postprocess = load_postprocess(wpath)
         self.min_top_width = dict(self.postprocess.get("min_top_width_m", {}) if min_top_width is None else min_top_width)
         # lowest plausible top face per class (evaluate.height_prior); absent in older constants: no limit
         self.min_top_z = dict(self.postprocess.get("min_top_z_m", {}) if min_top_z is None else min_top_z)
-        net = net.to(memory_format=torch.channels_last)
-        self._eager, self._traced_hw = _Decoded(net).eval(), tuple(image_size)
-        wpath = Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS)
-        self.net, self.traced_from_cache = traced_model(self._eager, tuple(image_size), wpath)
+        # the forward pass: ONNX Runtime where the graph beside the weights matches them, else torch (runtime)
+        self.runner, self.backend_note = open_runner(wpath, backend, threads, tuple(image_size))
+        self.backend = self.runner.name
         self.load_s = time.perf_counter() - t0
 
     def robot_mask(self, image: CameraImage) -> np.ndarray | None:
@@ -426,13 +352,9 @@ class LearnedPerception:
         if robot is None:
             robot = self.robot_mask(image)
         height = height_map(image.depth_m, image.K, image.T_world_cam)
-        x = torch.from_numpy(make_input(image.rgb, image.depth_m, image.K, image.T_world_cam, height))[None]
-        x = x.contiguous(memory_format=torch.channels_last)
+        x = make_input(image.rgb, image.depth_m, image.K, image.T_world_cam, height)[None]
         t1 = time.perf_counter()
-        with torch.inference_mode():
-            net = self.net if tuple(x.shape[-2:]) == self._traced_hw else self._eager  # traced for one size
-            cls_t, prob_t, bnd_t = net(x)
-            cls_map, prob, boundary = cls_t.numpy(), prob_t.numpy(), bnd_t.numpy()
+        cls_map, prob, boundary = self.runner(x)
         t2 = time.perf_counter()
         if prob.shape != cls_map.shape:
             prob = cv2.resize(prob, cls_map.shape[::-1], interpolation=cv2.INTER_NEAREST)

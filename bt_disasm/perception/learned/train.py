@@ -119,7 +119,7 @@ def train(
     cls, bnd = prepare_targets(ds)
     weights = class_weights(cls)
     if opts.init:
-        from .infer import build_model
+        from .network import build_model
 
         net, _ = build_model(opts.init)
     else:
@@ -180,5 +180,8 @@ def save_weights(net: SegNet, path: Path, record: dict) -> None:
     state["_width"] = torch.tensor(net.width)
     torch.save(state, path)
     path.with_suffix(".json").write_text(json.dumps(record, indent=2))
+    from .network import export_onnx
+
+    export_onnx(path)  # the graph episodes run (runtime.py), tied to these weights by their sha256
 
 
