@@ -10,6 +10,7 @@ bin, then freeze again once settled: a resting pack costs nothing to simulate an
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -250,6 +251,13 @@ class World:
     def object_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         pos, orn = p.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
         return np.array(pos), np.array(orn)
+
+    def object_poses(self, names: Sequence[str]) -> tuple[np.ndarray, np.ndarray]:
+        """``object_pose`` of each of ``names``, as (N, 3) positions and (N, 4) quaternions xyzw (one array each:
+        the recording asks for every object at every tick)."""
+        c = self.client
+        poses = [p.getBasePositionAndOrientation(self.objects[n].body, physicsClientId=c) for n in names]
+        return np.array([q[0] for q in poses], dtype=float).reshape(-1, 3), np.array([q[1] for q in poses], dtype=float).reshape(-1, 4)
 
     def is_fastened(self, name: str) -> bool:
         """Still held down by a fastener that has not been picked up."""

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -119,7 +118,7 @@ def test_the_report_is_written_before_the_recording_is_closed_and_survives_its_f
     ep = Episode(RunOptions(perception="oracle", time_limit_s=0.5, rrd=rrd_dir / "x.rrd"))
     written: list[dict] = []
     ep.on_report = lambda r: written.append(json.loads(json.dumps(r)))
-    shutil.rmtree(rrd_dir)  # the recording cannot be moved into place any more
+    (rrd_dir / "x.rrd" / "in_the_way").mkdir(parents=True)  # a folder where the recording must go: it cannot be moved into place
     try:
         report = ep.run()
     finally:

@@ -16,7 +16,8 @@ from bt_disasm.behaviours.base import OBJECTS_KEY
 from bt_disasm.sim.kinematics import quat_from_matrix
 from bt_disasm.sim.urdf import LINK_SHAPES
 
-from .recorder import CameraFrame, Detection2D, Geometry, Recorder
+from .frames import CameraFrame, Detection2D, Geometry
+from .process import RecorderProcess
 
 
 BLACKBOARD_LOG = "log/blackboard"
@@ -40,7 +41,8 @@ class EpisodeRecorder:
         self.ep = episode
         w = episode.world
         self.link_names = {n: list(r.links) for n, r in w.robots.items()}
-        self.rec = Recorder(path, recording_id=recording_id, robots=self.link_names, cameras=list(w.robots))
+        # Rerun runs in a process of its own (process.py): this loop only queues the calls
+        self.rec = RecorderProcess(path, recording_id=recording_id, robots=self.link_names, cameras=list(w.robots))
         classes = list(episode.pack.classes)
         self.class_ids = {c: i + 1 for i, c in enumerate(classes)}
         palette = [(40, 120, 230), (240, 220, 40), (230, 60, 50), (150, 90, 200), (90, 90, 90), (170, 170, 185)]
@@ -63,6 +65,8 @@ class EpisodeRecorder:
         self.object_names = tuple(w.objects)
         self._statuses: dict[str, py_trees.common.Status] = {}  # node name -> its last logged status
         self._nodes: list | None = None
+        self._last: list = []  # the nodes' statuses at the last tick
+        self._unique = True  # node names are unique (then a status unchanged since the last tick was logged)
         self._n_events = 0
         self._n_faults = 0
         self._n_res = 0
@@ -86,23 +90,29 @@ class EpisodeRecorder:
         return node.name.removeprefix("robots.").replace(".", "/")
 
     def after_tick(self, tick: int) -> None:
+        self._log_tick(tick)
+        self.rec.send()
+
+    def _log_tick(self, tick: int) -> None:
         ep, rec = self.ep, self.rec
         w, sv = ep.world, ep.services
         t = w.time
         for n in w.robots:
             pos, quat = w.link_poses(n)
             rec.log_link_poses(tick, t, n, pos, quat)
-        poses = [w.object_pose(n) for n in self.object_names]
-        rec.log_object_poses(tick, t, self.object_names, np.array([p_[0] for p_ in poses]), np.array([p_[1] for p_ in poses]))
+        rec.log_object_poses(tick, t, self.object_names, *w.object_poses(self.object_names))
         if self._nodes is None:  # the tree's nodes in py_trees' iterate() order (its shape is fixed once built)
             self._nodes = list(ep.tree.root.iterate())
-        statuses = self._statuses
-        for node in self._nodes:
-            new = node.status
-            old = statuses.get(node.name, _INVALID)
-            if new is not old:
-                rec.log_status_change(tick, t, self._node_path(node), old.value, new.value)
-                statuses[node.name] = new
+            self._unique = len({n.name for n in self._nodes}) == len(self._nodes)
+        now = [node.status for node in self._nodes]
+        if now != self._last or not self._unique:  # most ticks change no status: one list comparison
+            statuses = self._statuses
+            for node, new in zip(self._nodes, now):
+                old = statuses.get(node.name, _INVALID)
+                if new is not old:
+                    rec.log_status_change(tick, t, self._node_path(node), old.value, new.value)
+                    statuses[node.name] = new
+            self._last = now
         for robot, (image, dets) in list(sv.last_frames.items()):
             # what perception *found* (oracle or learned masks), over the arms (known from proprioception)
             seg = np.zeros(image.seg_body.shape, np.int32)

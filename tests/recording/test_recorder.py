@@ -100,7 +100,7 @@ def camera_frame(rng: np.random.Generator, cam_pos: np.ndarray, w: int = 160, h:
 
 
 def write_episode(path: Path, *, ticks: int = 300, n_objects: int = 10, cameras_at: tuple[int, ...] = (0, 100, 200),
-                  remove_at: dict[int, str] | None = None, flush_every: int = 200, **recorder_kwargs) -> dict:
+                  remove_at: dict[int, str] | None = None, flush_every: int = 200, recorder=Recorder, **recorder_kwargs) -> dict:
     """A synthetic episode. Returns what was logged, for the assertions."""
     rng = np.random.default_rng(0)
     bases = {"ur10_1": np.array([0.0, 0.0, 0.75]), "ur10_2": np.array([2.1, 0.0, 0.75])}
@@ -109,7 +109,7 @@ def write_episode(path: Path, *, ticks: int = 300, n_objects: int = 10, cameras_
     removed: set[str] = set()
     remove_at = remove_at or {}
     log: dict = {"link_pos": {r: [] for r in ROBOTS}, "status": [], "removed": {}}
-    with Recorder(path, recording_id="test-episode", robots=ROBOTS, cameras=CAMERAS,
+    with recorder(path, recording_id="test-episode", robots=ROBOTS, cameras=CAMERAS,
                   flush_every=flush_every, **recorder_kwargs) as rec:
         rec.log_static_geometry("world/cell/table", [Geometry("box", (2.8, 1.4, 0.75), position=(1.05, 0, 0.375),
                                                               color=(120, 90, 60))])
