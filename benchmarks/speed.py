@@ -132,7 +132,7 @@ def main() -> int:
     print(f"start-up, oracle, no recording: {out['startup_oracle_no_rrd_s']:.2f} s")
     p = out["perception"]
     print(f"perception: {p['ms_median']:.1f} ms/frame median wall, {p['cpu_ms_median']:.1f} ms CPU, p95 {p['ms_p95']:.1f} ms, network {p['net_ms_median']:.1f} ms "
-          f"({p['frames']} frames of the default episode, {p['threads']} thread)")
+          f"({p['frames']} frames of the default episode, {p['backend']}, 1 thread)")
     print(f"load average after: {out['load_after']}")
     for k, ok in targets.items():
         print(f"  {'ok  ' if ok else 'MISS'} {k}")
