@@ -6,7 +6,9 @@ committed motion is dropped and it holds where it is; the behaviour that command
 fails, so the tree can recover. Stops are counted and logged.
 
 Why at every physics step (not every tick): a collision that begins and ends between two ticks is still a
-collision. Contacts count as collisions when bodies interpenetrate: robot-robot, robot-fixture (except the
+collision. Why what each arm carries counts: the payload is part of the robot for speed and separation
+monitoring (ISO/TS 15066 measures from the tool and its load), and the planner knows a payload only as
+perception saw it: an object picked where a smaller one was thought to lie swings wider than its model. Contacts count as collisions when bodies interpenetrate: robot-robot, robot-fixture (except the
 mounted base), and robot-object unless the object is the one the robot holds.
 """
 
@@ -18,6 +20,9 @@ from bt_disasm.sim._pybullet import p
 
 PENETRATION_M = 0.001
 SEPARATION_CAP_M = 0.3  # separations above this are reported as this (closest-point queries are bounded)
+# inside the safety distance a pair may come this much nearer than its closest since it came in (a way out after a
+# stop keeps the gap it starts with, less the planner's slack: planning.motion.ESCAPE_SLACK_M)
+SEPARATING_M = 0.001
 
 
 @dataclass
@@ -40,6 +45,8 @@ class SafetyMonitor:
     protective_stops: list[tuple[float, str, str, float]] = field(default_factory=list)  # time, stopped, other, distance
     _active: set[tuple[str, str]] = field(default_factory=set)
     _link_cache: dict[int, list[int]] = field(default_factory=dict)
+    _last_pair: dict[tuple[str, str], float] = field(default_factory=dict)  # each pair's separation at the last step
+    _inside: dict[tuple[str, str], float] = field(default_factory=dict)  # pairs inside the safety distance: closest since
 
     def _protective_stop(self, world, ra, rb, d: float) -> None:
         t = world.time
@@ -59,21 +66,37 @@ class SafetyMonitor:
             self._link_cache[robot.body] = links
         return links
 
+    def _carried(self, world, robot) -> list[int]:
+        """The arm and what its cup holds."""
+        held = world.attached.get(robot.name, (None, None))[0]
+        return [robot.body] if held is None else [robot.body, world.objects[held].body]
+
     def __call__(self, world) -> None:
         c = world.client
         robots = list(world.robots.values())
         sep = SEPARATION_CAP_M
         for i, ra in enumerate(robots):
             for rb in robots[i + 1 :]:
-                pts = p.getClosestPoints(ra.body, rb.body, SEPARATION_CAP_M, physicsClientId=c)
+                pts = [pt for a in self._carried(world, ra) for b in self._carried(world, rb)
+                       for pt in p.getClosestPoints(a, b, SEPARATION_CAP_M, physicsClientId=c)]
                 if pts:
                     d = min(pt[8] for pt in pts)
                     sep = min(sep, d)
                     if d < self.min_separation_m:
                         self.min_separation_m, self.min_separation_time = d, world.time
+                    key = (ra.name, rb.name)
                     if d < self.safety_distance_m:
                         self.below_safety_steps += 1
-                        self._protective_stop(world, ra, rb, d)
+                        # speed and separation: closer than the safety distance, only a motion that brings the
+                        # two nearer is stopped (coming inside while approaching, or more than SEPARATING_M
+                        # nearer than their closest since); one that takes them apart (a way out) goes on
+                        closest = self._inside.get(key)
+                        if d < (self._last_pair.get(key, float("inf")) if closest is None else closest - SEPARATING_M):
+                            self._protective_stop(world, ra, rb, d)
+                        self._inside[key] = d if closest is None else min(closest, d)
+                    else:
+                        self._inside.pop(key, None)
+                    self._last_pair[key] = d
         self.last_separation_m = sep
         now: set[tuple[str, str]] = set()
         for r in robots:

@@ -102,3 +102,31 @@ def test_an_object_without_a_colour_gets_its_class_colour(tmp_path):
     assert colors == {"C": CLASS_COLORS["cable"], "F": OTHER_COLOR, "L": (0.0, 1.0, 0.0, 1.0)}
     gen = load_pack("generated:101")
     assert all(o.color == CLASS_COLORS[o.object_class] for o in gen.objects)
+
+
+OOD_PACKS = sorted((packgen.Path(__file__).resolve().parents[1] / "benchmarks" / "packs").glob("ood_*.yaml"))
+
+
+@pytest.mark.parametrize("path", OOD_PACKS, ids=lambda p: p.stem)
+def test_the_packs_the_generator_would_not_make_pass_every_check_and_lie_outside_its_ranges(path, cells):
+    """benchmarks/packs: packs a user might bring (docs/packs.md); each must be a valid pack for every shipped
+    cell, and each must lie outside what the generator draws in at least one respect."""
+    pack = load_pack(path)
+    assert packgen.check_pack(pack, cells) == []
+    r = packgen.Ranges()
+    sx, sy, _ = pack.tray.outer
+    classes = [o.object_class for o in pack.objects]
+    cells_per_stack = {}
+    for o in pack.objects:
+        if o.object_class == "leaf_cell":
+            key = (round(o.xyz[0], 3), round(o.xyz[1], 3))
+            cells_per_stack[key] = cells_per_stack.get(key, 0) + 1
+    holds_non_cable = any(h for o in pack.objects for h in o.holds if next(x for x in pack.objects if x.name == h).object_class != "cable")
+    outside = [
+        not (r.tray_x[0] <= sx <= r.tray_x[1] and r.tray_y[0] <= sy <= r.tray_y[1]),
+        math.hypot(*pack.origin[:2]) > r.offset_max_m or abs(math.degrees(pack.yaw)) > r.yaw_max_deg,
+        classes.count("battery_module") > 2,
+        max(cells_per_stack.values(), default=0) > 5,
+        holds_non_cable,
+    ]
+    assert len(OOD_PACKS) >= 5 and any(outside), path.name

@@ -65,3 +65,28 @@ def test_protective_stop_holds_the_later_robot(cell_world):
     t, victim, other, d = monitor.protective_stops[0]
     assert victim == "ur10_2" and other == "ur10_1"
     assert monitor.collisions == []
+
+
+def test_an_arm_left_inside_the_others_margin_backs_out_without_a_stop(cell_world):
+    """Where a protective stop can leave two arms: closer than the margin, not touching. The robot still plans
+    its way out (keeping at least the gap it has), and the monitor lets a motion that takes the arms apart go
+    on: no stop, no contact."""
+    world, motion, monitor = cell_world
+    q1 = motion.ik_goal("ur10_1", motion.tool_poses_down("ur10_1", np.array([-0.02, 0.0, 0.16]), 0.0), motion.start_q("ur10_1"))
+    for dx in np.arange(0.30, 0.0, -0.005):  # ur10_2's tool nearer and nearer: stop 1-2.5 cm apart
+        q2 = motion.ik_goal("ur10_2", motion.tool_poses_down("ur10_2", np.array([dx, 0.0, 0.16]), 0.0), motion.start_q("ur10_2"))
+        gap = motion.scene.min_robot_distance({"ur10_1": q1, "ur10_2": q2}, 0.3)
+        if gap < 0.025:
+            break
+    assert 0.008 < gap < 0.025
+    for robot, q in (("ur10_1", q1), ("ur10_2", q2)):
+        world.robots[robot].controller.truncate(world.time, q)  # held there, as after a protective stop
+    world.step(1 / 30)
+    assert not motion.scene.state_valid("ur10_2", q2, motion.others_rest("ur10_2"), frozenset(), motion.opts.robot_margin)
+    home = np.asarray(world.cell.robot("ur10_2").home_q, dtype=float)
+    motion.commit("ur10_2", motion.plan_to("ur10_2", home, "home"), "home")  # was: "start state is invalid"
+    while world.time < world.robots["ur10_2"].controller.busy_until + 0.2:
+        world.step(1 / 30)
+    assert np.allclose(world.robots["ur10_2"].q, home)
+    assert monitor.protective_stops == [] and monitor.collisions == []
+    assert monitor.below_safety_steps > 0  # it did start inside the safety distance

@@ -27,6 +27,8 @@ from .trajectory import Trajectory, time_parameterize, time_parameterize_blended
 
 
 FAILED_BACKOFF_S, FAILED_BACKOFF_MAX_S = 0.5, 8.0
+ESCAPE_MIN_GAP_M = 0.005  # arms closer than this at the start of a plan are in touch: the other must move first
+ESCAPE_SLACK_M = 0.001  # a way out may come this much closer than the gap it starts with (sampling, rounding)
 
 
 @dataclass
@@ -132,6 +134,7 @@ class MotionService:
         self.on_commit = None  # called (robot, time) after every commitment: the coordinator hears it moves again
         # failed queries by situation: (failures, sim time before which the same query fails at once)
         self._failed: dict[tuple, tuple[int, float]] = {}
+        self._escape: dict[str, float] = {}  # robot -> the margin its way out of another's keeps (_start_margin)
         # --charge-compute: robot -> sim time its computer has finished its looks and plans (empty: compute is free)
         self.ready_at: dict[str, float] = {}
 
@@ -256,6 +259,23 @@ class MotionService:
         return time_parameterize(np.vstack([start, goal_q]), self.opts.vmax, self.opts.amax, method="trapezoid").duration
 
     # ------------------------------------------------------------------ planning
+    def _start_margin(self, robot: str, start: np.ndarray, others: dict, label: str) -> float:
+        """The robot margin a plan from ``start`` keeps: the full one, or, where only other robots make the start
+        invalid (a protective stop left the arms inside each other's margin), the distance they are apart now:
+        the way out may not come any closer, and no plan could leave otherwise (both would wait for ever)."""
+        margin = self.opts.robot_margin
+        self._escape.pop(robot, None)
+        if self.scene.state_valid(robot, start, others, frozenset(), margin, claims=False):
+            return margin
+        if not self.scene.state_valid(robot, start, None, frozenset(), 0.0, robots=False, claims=False):
+            return margin  # the cell itself is in the way: nothing to relax
+        apart = self.scene.min_robot_distance({robot: start, **others}, margin, focus=robot)
+        if apart < ESCAPE_MIN_GAP_M:
+            blockers = self.scene.blockers(robot, start, others, margin)
+            raise BlockedError(f"{robot}: {label}: it touches {', '.join(sorted(blockers)) or 'another robot'}, who must move first", blockers)
+        self._escape[robot] = apart - ESCAPE_SLACK_M
+        return self._escape[robot]
+
     def plan_to(self, robot: str, goal_q: np.ndarray, label: str, planner: str | None = None) -> Trajectory:
         """OMPL joint-space plan from where the robot will rest to ``goal_q``, time-parameterised
         (``planner`` overrides the run's default planner for this query)."""
@@ -270,6 +290,8 @@ class MotionService:
         failures, until = self._failed.get(situation, (0, -math.inf))
         if self.world.time < until:
             raise MotionError(f"{robot}: {label}: no path ({failures} failed queries in this situation; next try at t={until:.1f} s)")
+
+        margin = self._start_margin(robot, start, others, label)
 
         def valid(q) -> bool:
             # the way there may pass through another robot's claimed corridor (its descent and lift, not
@@ -355,6 +377,7 @@ class MotionService:
             self.stats.delays_s.append(delay)
             t0 = t0 + delay
         seg = ctrl.commit(t0, traj, label)
+        self._escape.pop(robot, None)
         if self.on_commit is not None:
             self.on_commit(robot, now)
         arm = self.scene.arms[robot]
@@ -368,7 +391,7 @@ class MotionService:
         ts = np.arange(start, end, self.opts.check_dt_s)
         mine = traj.sample_many(np.clip(ts - start, 0.0, traj.duration))
         theirs = {n: c.q_many(ts) for n, c in others.items()}
-        margin = self.opts.robot_margin
+        margin = min(self.opts.robot_margin, self._escape.get(robot, math.inf))  # a way out keeps the gap it starts with
         for k, t in enumerate(ts):
             qs = {robot: mine[k], **{n: v[k] for n, v in theirs.items()}}
             if self.scene.min_robot_distance(qs, margin, focus=robot) < margin - 1e-9:
