@@ -164,3 +164,64 @@ def test_round_heads_joined_by_a_thin_neck_are_split():
     single, _, _, _ = _scene()
     single[(yy - 30) ** 2 + (xx - 30) ** 2 <= 4.5**2] = 2
     assert len(instances_from_output(single, bnd)) == 1
+
+
+PLATE = 4
+
+
+def _noisy(z, seed=0):
+    return (z + np.random.default_rng(seed).normal(0.0, 0.0005, z.shape)).astype(np.float32)  # depth noise
+
+
+def _module_pair():
+    """Two module tops 5 cm high with a gap between them (not touching in the image), and the far module's side
+    face, seen over the near one's edge, labelled "module" too: it meets the near top's edge for 18 rows."""
+    cls, bnd, z, _ = _scene(60, 90)
+    cls[10:40, 5:35] = MODULE
+    z[10:40, 5:35] = 0.05
+    cls[10:40, 50:80] = MODULE
+    z[10:40, 50:80] = 0.05
+    cls[22:40, 35:50] = MODULE
+    z[22:40, 35:50] = 0.02 + 0.002 * np.arange(15)  # the side face rises 2 mm a pixel to the far top
+    return cls, bnd, z
+
+
+def test_two_modules_whose_side_faces_meet_are_two_objects():
+    cls, bnd, z = _module_pair()
+    z = _noisy(z)
+    assert len(instances_from_output(cls, bnd)) == 1  # one region, no boundary marked: one instance without heights
+    inst = instances_from_output(cls, bnd, height=z)
+    assert len(inst) == 2 and all(i.class_index == MODULE - 1 for i in inst)
+    near, far = sorted(inst, key=lambda i: np.nonzero(i.mask)[1].mean())
+    assert near.mask[10:40, 5:35].all() and not near.mask[:, 50:].any()
+    assert far.mask[10:40, 50:80].all() and not far.mask[:, :35].any()
+    # the same shapes as one face with a low ramp beside it (no valley: it rises from the face's own height)
+    z2 = z.copy()
+    z2[10:40, 50:80] = 0.07
+    z2[22:40, 35:50] = 0.05 + 0.0014 * np.arange(15)
+    assert len(instances_from_output(cls, bnd, height=z2)) == 1
+
+
+def test_a_plate_and_the_floor_round_it_stay_one_object():
+    """The net's plate mask takes in a few pixels of the floor round the plate (5 mm lower): a flat strip beyond the
+    plate's steep edge, joined to the plate by a step, not a valley."""
+    for spill in (1, 2, 4):
+        cls, bnd, z, _ = _scene()
+        cls[20 - spill : 40 + spill, 20 - spill : 60 + spill] = PLATE
+        z[20:40, 20:60] = 0.015
+        inst = instances_from_output(cls, bnd, height=_noisy(z, spill))
+        assert len(inst) == 1 and inst[0].mask.sum() == (20 + 2 * spill) * (40 + 2 * spill), spill
+
+
+def test_one_object_with_a_step_on_it_stays_one():
+    """A plate on a leaf cell taken for cell (a step of its thickness up), and a cell tilted so its whole face is
+    steep: one object each."""
+    cls, bnd, z, _ = _scene()
+    cls[10:50, 10:70] = CELL
+    z[10:50, 10:70] = 0.03
+    z[15:35, 15:45] = 0.035  # the plate on it, 5 mm thick, labelled "cell"
+    inst = instances_from_output(cls, bnd, height=_noisy(z))
+    assert len(inst) == 1 and inst[0].mask.sum() == 40 * 60
+    z[10:50, 10:70] = 0.03 + 0.002 * np.arange(60)  # tilted: 4 mm over 2 px everywhere, no flat face at all
+    inst = instances_from_output(cls, bnd, height=_noisy(z))
+    assert len(inst) == 1 and inst[0].mask.sum() == 40 * 60

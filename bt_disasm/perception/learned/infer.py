@@ -41,6 +41,14 @@ SAME_FACE_M = 0.002  # two regions' top heights within this and touching: one co
 CONTINUATION_SHARE = 0.3  # of a region's outline that runs on into the larger face
 # round heads that may lie a pixel or two apart (three screws on a short cable): a thin neck does not join them
 NECK_SPLIT_CLASSES = frozenset({CLASSES.index("screw")})
+# two objects of one class whose side faces meet in the image: split at the valley between their tops (see
+# split_at_valleys)
+STEEP_STEP_M = 0.003  # height change over 2 px that makes a side face, not a top face (depth noise: up to ~1 mm)
+STEEP_NEAR_OTHER_PX = 2  # never steep this close to another class (a mask's spill onto what lies on the object)
+TOP_FACE_SHARE = 0.05  # a flat part of a region is a top face from this share of the region
+VALLEY_DEPTH_M = 0.008  # two faces are two objects when every path between them dips this far below the lower:
+# deeper than a plate is thick (3-6 mm) with depth noise; a 15 mm gap between modules seen at 50-60 degrees
+# dips about 2 cm
 
 
 @dataclass
@@ -119,6 +127,7 @@ def instances_from_output(
     out: list[Instance] = []
     kernel = np.ones((3, 3), np.uint8)
     H, W = cls_map.shape
+    steep = steep_pixels(height, cls_map) if height is not None else None
     for c in np.nonzero(np.bincount(cls_map.ravel(), minlength=2)[1:])[0] + 1:
         mask = (cls_map == c).astype(np.uint8)
         x, y, w, h = cv2.boundingRect(mask)
@@ -127,6 +136,8 @@ def instances_from_output(
         sl = (slice(y0, y1), slice(x0, x1))
         m = mask[sl]
         seeds = m & (~boundary[sl]).astype(np.uint8)
+        if steep is not None:
+            seeds = split_at_valleys(seeds, steep[sl], height[sl])
         if int(c) - 1 in NECK_SPLIT_CLASSES:
             seeds = split_necks(seeds)
         n, lab, stats, _ = cv2.connectedComponentsWithStats(seeds, connectivity=4)
@@ -166,6 +177,66 @@ def instances_from_output(
             out.append(Instance(int(c) - 1, full, score, (bx0, by0, bx1 - bx0, by1 - by0)))
     if height is not None and len(out) > 1:
         out = absorb_continuations(out, height, occluder)
+    return out
+
+
+def steep_pixels(height: np.ndarray, cls_map: np.ndarray) -> np.ndarray:
+    """Pixels on a side face seen at an angle: over 2 px, between two pixels of one class, the height changes by
+    more than ``STEEP_STEP_M`` (a top face changes by depth noise only).
+
+    A step between two classes (a cable on a module) is no slope of either, and a pixel within
+    ``STEEP_NEAR_OTHER_PX`` of another class is never steep: where a mask spills onto what lies on it (the rim of
+    a screw head labelled "cable") its heights are that object's, and cables would fall apart at their screws."""
+    h = height.astype(np.float32)
+    k = np.ones((2 * STEEP_NEAR_OTHER_PX + 1,) * 2, np.uint8)
+    # another object class in the window: a larger class index than the pixel's, or a smaller one but background
+    hi = cv2.dilate(cls_map, k)
+    lo = cv2.erode(np.where(cls_map == 0, np.uint8(255), cls_map), k)
+    near_other = (hi > cls_map) | (lo < cls_map)
+    steep = np.zeros(h.shape, bool)
+    H, W = h.shape
+    for dy, dx in ((0, 2), (2, 0)):
+        a, b = (slice(0, H - dy), slice(0, W - dx)), (slice(dy, H), slice(dx, W))
+        st = (np.abs(h[a] - h[b]) > STEEP_STEP_M) & (cls_map[a] == cls_map[b]) & (cls_map[a] > 0) & ~near_other[a] & ~near_other[b]
+        steep[dy // 2 : H - dy + dy // 2, dx // 2 : W - dx + dx // 2] |= st  # the pixel between the two
+    return steep
+
+
+def split_at_valleys(seeds: np.ndarray, steep: np.ndarray, height: np.ndarray) -> np.ndarray:
+    """``seeds`` (uint8 0/1, one class's crop) with each connected part that holds two or more top faces with a
+    valley between them replaced by those top faces (the growing step gives the rest back).
+
+    Why: two modules with a floor gap between them show top faces that do not touch in the image, but the net
+    labels their side faces "module" too, and a corner of one's side face meets the other's: one region, no
+    same-class boundary marked, one instance for both. A *top face* is a flat part of the region (no
+    ``steep_pixels``) of at least ``TOP_FACE_SHARE`` of it with a 3 x 3 core (a strip of floor the mask spilled
+    onto beyond an object's edge is no face). Two top faces are two objects only when every path between them
+    within the region dips more than ``VALLEY_DEPTH_M`` below the lower one (down a side face, over a gap): one
+    object's faces, a plate on a cell taken for cell, or a plate's edge and the floor round it, join by a step
+    up or down, never by a valley. A part with fewer than two top faces, or none apart, stays as it was."""
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(seeds, connectivity=4)
+    flat = seeds & (~steep).astype(np.uint8)
+    nf, flab, fstats, _ = cv2.connectedComponentsWithStats(flat, connectivity=4)
+    parent = np.zeros(nf, np.int64)  # the part of ``seeds`` each flat part lies in
+    ys, xs = np.nonzero(flab)
+    parent[flab[ys, xs]] = lab[ys, xs]
+    cored = np.zeros(nf, bool)
+    cored[flab[cv2.erode(flat, np.ones((3, 3), np.uint8)) > 0]] = True
+    face = cored & (fstats[:, cv2.CC_STAT_AREA] >= np.maximum(MIN_SEED_PIXELS, TOP_FACE_SHARE * stats[parent, cv2.CC_STAT_AREA]))
+    face[0] = False
+    out = seeds
+    for j in np.nonzero(np.bincount(parent[face], minlength=n) >= 2)[0]:
+        faces = np.nonzero(face & (parent == j))[0]
+        part = lab == j
+        level = min(float(np.median(height[flab == f])) for f in faces) - VALLEY_DEPTH_M
+        _, ulab = cv2.connectedComponents((part & (height >= level)).astype(np.uint8), connectivity=4)
+        ids = set(np.unique(ulab[np.isin(flab, faces)]).tolist()) - {0}
+        if len(ids) < 2:
+            continue  # the faces join above the level: one object (or none told apart)
+        if out is seeds:
+            out = seeds.copy()
+        out[part] = 0
+        out[np.isin(ulab, list(ids))] = 1  # each face with what lies above the level around it
     return out
 
 
