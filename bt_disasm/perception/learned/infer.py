@@ -189,7 +189,7 @@ def steep_pixels(height: np.ndarray, cls_map: np.ndarray) -> np.ndarray:
     a screw head labelled "cable") its heights are that object's, and cables would fall apart at their screws."""
     h = height.astype(np.float32)
     k = np.ones((2 * STEEP_NEAR_OTHER_PX + 1,) * 2, np.uint8)
-    # another object class in the window: a larger class index than the pixel's, or a smaller one but background
+    # another object class in the window: a larger index (max filter) or a smaller non-zero one (min filter, background 255)
     hi = cv2.dilate(cls_map, k)
     lo = cv2.erode(np.where(cls_map == 0, np.uint8(255), cls_map), k)
     near_other = (hi > cls_map) | (lo < cls_map)
