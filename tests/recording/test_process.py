@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from rerun.chunk import RrdReader
 
-from bt_disasm.recording import Geometry, Recorder, RecorderProcess
+from bt_disasm.recording import RecorderProcess
 from bt_disasm.recording.process import RecordingError
 
 from test_recorder import CAMERAS, ROBOTS, column, write_episode  # its synthetic episode (tests/recording is on sys.path)

@@ -2,7 +2,7 @@
 
 Why ONNX Runtime: an episode only needs the forward pass. ONNX Runtime imports in about 0.1 s, where torch takes
 about a second, and on this CPU it runs the graph in about two thirds of the traced torch time. The class maps
-are the same (``tests/perception/test_runtime.py`` checks them on rendered frames). torch stays the training
+are the same (``tests/perception/test_learned_runtime.py`` checks them on rendered frames). torch stays the training
 framework. ``bt-disasm perception train`` and ``perception export`` write the graph next to the weights
 (``segnet_rgbd.onnx`` beside ``segnet_rgbd.pt``), with the weights' sha256 in its metadata. A graph that is
 missing or was exported from other weights is not used: the run falls back to torch and says why
