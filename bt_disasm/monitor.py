@@ -8,8 +8,9 @@ fails, so the tree can recover. Stops are counted and logged.
 Why at every physics step (not every tick): a collision that begins and ends between two ticks is still a
 collision. Why what each arm carries counts: the payload is part of the robot for speed and separation
 monitoring (ISO/TS 15066 measures from the tool and its load), and the planner knows a payload only as
-perception saw it: an object picked where a smaller one was thought to lie swings wider than its model. Contacts count as collisions when bodies interpenetrate: robot-robot, robot-fixture (except the
-mounted base), and robot-object unless the object is the one the robot holds.
+perception saw it: an object picked where a smaller one was thought to lie swings wider than its model.
+Contacts count as collisions when bodies interpenetrate: robot-robot, robot-fixture (except the mounted base),
+and robot-object unless the object is the one the robot holds.
 """
 
 from __future__ import annotations
@@ -45,7 +46,6 @@ class SafetyMonitor:
     protective_stops: list[tuple[float, str, str, float]] = field(default_factory=list)  # time, stopped, other, distance
     _active: set[tuple[str, str]] = field(default_factory=set)
     _link_cache: dict[int, list[int]] = field(default_factory=dict)
-    _last_pair: dict[tuple[str, str], float] = field(default_factory=dict)  # each pair's separation at the last step
     _inside: dict[tuple[str, str], float] = field(default_factory=dict)  # pairs inside the safety distance: closest since
 
     def _protective_stop(self, world, ra, rb, d: float) -> None:
@@ -74,34 +74,35 @@ class SafetyMonitor:
     def __call__(self, world) -> None:
         c = world.client
         robots = list(world.robots.values())
+        carried = {r.name: self._carried(world, r) for r in robots}
         sep = SEPARATION_CAP_M
         for i, ra in enumerate(robots):
             for rb in robots[i + 1 :]:
-                pts = [pt for a in self._carried(world, ra) for b in self._carried(world, rb)
+                key = (ra.name, rb.name)
+                pts = [pt for a in carried[ra.name] for b in carried[rb.name]
                        for pt in p.getClosestPoints(a, b, SEPARATION_CAP_M, physicsClientId=c)]
-                if pts:
+                if not pts:
+                    self._inside.pop(key, None)
+                else:
                     d = min(pt[8] for pt in pts)
                     sep = min(sep, d)
                     if d < self.min_separation_m:
                         self.min_separation_m, self.min_separation_time = d, world.time
-                    key = (ra.name, rb.name)
                     if d < self.safety_distance_m:
                         self.below_safety_steps += 1
                         # speed and separation: closer than the safety distance, only a motion that brings the
-                        # two nearer is stopped (coming inside while approaching, or more than SEPARATING_M
-                        # nearer than their closest since); one that takes them apart (a way out) goes on
+                        # two nearer is stopped (coming inside, or more than SEPARATING_M nearer than their
+                        # closest since); one that takes them apart (a way out) goes on
                         closest = self._inside.get(key)
-                        if d < (self._last_pair.get(key, float("inf")) if closest is None else closest - SEPARATING_M):
+                        if closest is None or d < closest - SEPARATING_M:
                             self._protective_stop(world, ra, rb, d)
                         self._inside[key] = d if closest is None else min(closest, d)
                     else:
                         self._inside.pop(key, None)
-                    self._last_pair[key] = d
         self.last_separation_m = sep
         now: set[tuple[str, str]] = set()
         for r in robots:
-            held = world.attached.get(r.name, (None, None))[0]
-            held_body = world.objects[held].body if held else None
+            held_body = carried[r.name][1] if len(carried[r.name]) == 2 else None
             # arms and resting objects are static bodies, between which Bullet makes no contacts: ask for
             # closest points on every pair whose bounding boxes overlap
             for link in self._links(world, r):

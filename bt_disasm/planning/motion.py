@@ -307,6 +307,7 @@ class MotionService:
         self.stats.times_ms.append((time.perf_counter() - t0) * 1000)
         self.stats.validity_checks += res.validity_checks
         if not res.ok:
+            self._escape.pop(robot, None)  # no way out was found: nothing will be committed under the relaxed margin
             self.stats.failures += 1
             backoff = min(FAILED_BACKOFF_S * 2**failures, FAILED_BACKOFF_MAX_S)
             self._failed[situation] = (failures + 1, self.world.time + backoff)

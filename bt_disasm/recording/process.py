@@ -38,11 +38,15 @@ class RecordingError(OSError):
     the same process, so callers handle both alike."""
 
 
-def _write_frame(out: BinaryIO, obj: Any) -> None:
-    data = pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
+def _write_bytes(out: BinaryIO, data: bytes) -> None:
+    """One length-prefixed frame (``data``: a pickle)."""
     out.write(_HEADER.pack(len(data)))
     out.write(data)
     out.flush()
+
+
+def _write_frame(out: BinaryIO, obj: Any) -> None:
+    _write_bytes(out, pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL))
 
 
 def _read_frame(inp: BinaryIO) -> Any:
@@ -136,7 +140,8 @@ class RecorderProcess:
         err = self._stderr.read().decode(errors="replace").strip()
         self._stderr.close()
         if answer is None:
-            raise RecordingError(f"the recorder process ended without finishing {self.path}" + (f": {err.splitlines()[-1]}" if err else ""))
+            why = err.splitlines()[-1] if err else (str(self._write_error) if self._write_error else "")
+            raise RecordingError(f"the recorder process ended without finishing {self.path}" + (f": {why}" if why else ""))
         if answer[0] != "ok":
             _, errno, text = answer
             raise RecordingError(errno, text) if errno is not None else RecordingError(text)
@@ -162,9 +167,7 @@ class RecorderProcess:
                 data = self._queue.get()
                 if data is None:
                     break
-                out.write(_HEADER.pack(len(data)))
-                out.write(data)
-                out.flush()
+                _write_bytes(out, data)
         except (BrokenPipeError, OSError) as e:  # the child is gone: close() reports it
             self._write_error = e
         finally:
