@@ -18,6 +18,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
+from .coordination.bounds import speedup_bound as bounds_speedup
+
 PAPER_MAKESPAN_S = 541.89  # RRTConnect, Table 1
 
 
@@ -63,6 +65,7 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "robots": len(r["robots"]),
         "makespan_s": r["makespan_s"],
         "serial_s": r.get("serial_s"),
+        "critical_path_s": r.get("critical_path_s"),
         "removed": r["removed"],
         "in_correct_bin": r["in_correct_bin"],
         "perception": r["perception"],
@@ -175,11 +178,12 @@ def _per_pack_ratio(rs: list[dict], base: list[dict], invert: bool = False) -> f
 
 
 def speedup_bound(one_robot: list[dict], n: int) -> float | None:
-    """The most N robots could gain over one, median over packs and seeds: one robot's makespan T1 over
-    ``serial + (T1 - serial) / N``, where ``serial`` is when one robot grasped what covers everything (no other
-    robot can start before that). An estimate, not a proof (N robots' bins may lie nearer than one robot's), but
-    it shows how much of a speed-up the packs leave room for."""
-    bounds = [r["makespan_s"] / (r["serial_s"] + (r["makespan_s"] - r["serial_s"]) / n) for r in one_robot
+    """The most N robots could gain over one, median over packs and seeds (``coordination.bounds``): one
+    robot's makespan T1 over the fastest N robots could be, no faster than the serial part (until one robot
+    grasped what covers everything) plus the rest shared out, nor than the pack's critical path (what lies on or
+    fastens an object goes first). An estimate, not a proof (N robots' bins may lie nearer than one robot's),
+    but it shows how much of a speed-up the packs leave room for."""
+    bounds = [bounds_speedup(r["makespan_s"], n, r.get("serial_s"), r.get("critical_path_s")) for r in one_robot
               if r["makespan_s"] and r.get("serial_s") is not None and r["removed"] == r["total"]]
     return statistics.median(bounds) if bounds else None
 

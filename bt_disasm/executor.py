@@ -20,6 +20,7 @@ import py_trees
 from . import behaviours as _behaviours  # noqa: F401  (importing registers the node types)
 from .config import CellConfig, PackConfig
 from .coordination import Coordinator
+from .coordination.bounds import critical_path_s, must_go_first
 from .monitor import SafetyMonitor
 from .perception.oracle import OraclePerception
 from .planning.motion import MotionOptions, MotionService
@@ -382,6 +383,7 @@ class Episode:
             "total": len(objects),
             "makespan_s": _r(max((o["t_drop"] for o in objects if o["t_drop"] is not None), default=0.0)),
             "serial_s": _serial_s(objects, self.pack),
+            "critical_path_s": _r(cp) if (cp := critical_path_s(objects, must_go_first(self.pack))) is not None else None,
             "sim_time_s": _r(w.time),
             "collisions": len(self.monitor.collisions),
             "protective_stops": len(self.monitor.protective_stops),

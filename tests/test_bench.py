@@ -22,6 +22,13 @@ def test_speedup_bound_is_amdahls_law_over_the_serial_cover():
     assert speedup_bound([_run("x", 1, "a", 60.0, removed=4), _run("x", 1, "b", 60.0, serial=None)], 2) is None
 
 
+def test_speedup_bound_also_holds_to_the_packs_critical_path():
+    # a stack of picks one after the other: 30 s of the 102 cannot be shared out, whatever N is
+    one = [{**_run("concurrent, 1 robot", 1, "a", 102.0, serial=2.0), "critical_path_s": 30.0}]
+    assert speedup_bound(one, 2) == pytest.approx(102.0 / 52.0)  # sharing out binds first
+    assert speedup_bound(one, 4) == pytest.approx(102.0 / 30.0)
+
+
 def test_summary_takes_speedups_and_bounds_pack_by_pack():
     results = [
         _run("concurrent, 1 robot", 1, "a", 100.0), _run("concurrent, 1 robot", 1, "b", 40.0),
