@@ -8,6 +8,7 @@ gives the top face; the grasp point is the centre of its minimum-area rectangle.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import cv2
@@ -54,6 +55,31 @@ def deproject(us: np.ndarray, vs: np.ndarray, depth: np.ndarray, K: np.ndarray, 
     return pc @ T_world_cam[:3, :3].T + T_world_cam[:3, 3]
 
 
+def percentile(values: np.ndarray, q: float) -> float:
+    """``np.percentile(values, q)`` (linear interpolation), to the last bit, in one partition: numpy's own
+    spends ~80 us per call in Python around it, and a look asks it twice for each of a dozen masks."""
+    n = values.size
+    vi = (n - 1) * (q / 100.0)
+    lo = math.floor(vi)
+    hi = min(lo + 1, n - 1)
+    part = np.partition(values, [lo, hi, n - 1])
+    if math.isnan(part[-1]):
+        return float(np.percentile(values, q))  # numpy's NaN rules
+    a, b, t = float(part[lo]), float(part[hi]), vi - lo
+    d = b - a
+    return b - d * (1 - t) if t >= 0.5 else a + d * t  # numpy's _lerp, both branches
+
+
+def median(values: np.ndarray) -> float:
+    """``np.median(values)``, to the last bit, in one partition (see ``percentile``)."""
+    n = values.size
+    kth = [n // 2 - 1, n // 2] if n % 2 == 0 else [(n - 1) // 2]
+    part = np.partition(values, [*kth, n - 1])
+    if math.isnan(part[-1]):
+        return float(np.median(values))
+    return (float(part[kth[0]]) + float(part[kth[-1]])) / 2.0 if n % 2 == 0 else float(part[kth[0]])
+
+
 def _occupied_cells(cells: np.ndarray) -> int:
     """How many distinct (i, j) grid cells ``cells`` (N, 2 int) covers: a bitmap over their bounding box,
     linear in N (``np.unique(axis=0)`` sorts rows, tens of ms for a cover's 60 000 points)."""
@@ -94,7 +120,7 @@ def detection_from_mask(
     if len(us) < MIN_TOP_PIXELS:
         return None
     pts = deproject(us.astype(np.float64), vs.astype(np.float64), depth[vs, us].astype(np.float64), K, T_world_cam)
-    z_top = float(np.percentile(pts[:, 2], top_percentile))
+    z_top = percentile(pts[:, 2], top_percentile)
     # the band around the top height, bounded above too: a few mask pixels on something higher (the edge of a
     # carried object or an arm passing over) must not widen the top face
     top = pts[np.abs(pts[:, 2] - z_top) <= TOP_BAND_M]
@@ -110,7 +136,7 @@ def detection_from_mask(
         return None  # the top edges of two side faces (an object under another, seen round its corner)
     h, w = mask.shape
     partial = bool(us.min() == 0 or vs.min() == 0 or us.max() == w - 1 or vs.max() == h - 1)
-    top_z = float(np.median(top[:, 2]))
+    top_z = median(top[:, 2])
     # the 2-px ring round the mask, computed in the mask's bounding box plus the dilation's reach (the same
     # pixels as dilating the whole image, at a fraction of the cost for small masks)
     y0, y1, x0, x1 = max(0, int(vs.min()) - 2), min(h, int(vs.max()) + 3), max(0, int(us.min()) - 2), min(w, int(us.max()) + 3)

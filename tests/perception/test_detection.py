@@ -3,7 +3,7 @@ object under another, its own top hidden) do not, although their bounding rectan
 
 import numpy as np
 
-from bt_disasm.perception.detection import detection_from_mask
+from bt_disasm.perception.detection import detection_from_mask, median, percentile
 
 
 def _camera():
@@ -33,3 +33,16 @@ def test_two_side_edges_round_a_corner_are_no_top_face():
     mask[39:41, 20:50] = True  # the top edge of one side face, 15 cm long ...
     mask[20:41, 48:50] = True  # ... and of the other, 10 cm: an L
     assert detection_from_mask(mask, depth, K, T, "leaf_cell", 1.0, "r") is None
+
+
+def test_the_fast_percentile_and_median_are_numpys_to_the_last_bit():
+    rng = np.random.default_rng(0)
+    for i in range(2000):
+        n = int(rng.integers(1, 300))
+        v = rng.normal(0.05, 0.01, n) if i % 2 else np.round(rng.normal(0.05, 0.01, n), 3)  # ties too
+        col = np.column_stack([v, v])[:, 1]  # a strided column, as the detection passes it
+        for q in (0.0, 1.0, 37.3, 50.0, 98.0, 100.0):
+            assert percentile(col, q) == float(np.percentile(col, q))
+        assert median(col) == float(np.median(col))
+    with_nan = np.array([0.1, np.nan, 0.2])
+    assert np.isnan(percentile(with_nan, 98.0)) and np.isnan(median(with_nan))
