@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from ..validation.geometry import resting_on
+from ..validation.geometry import must_go_before, resting_on
 
 if TYPE_CHECKING:
     from ..config import PackConfig
@@ -23,16 +23,7 @@ if TYPE_CHECKING:
 def must_go_first(pack: PackConfig) -> dict[str, set[str]]:
     """Object -> the objects that must be lifted before it can be picked: what covers it (``covers``, "*" for
     all), what fastens it (``holds``) and what rests on it (stacks, which the pack file does not declare)."""
-    names = [o.name for o in pack.objects]
-    first: dict[str, set[str]] = {n: set() for n in names}
-    for o in pack.objects:
-        for c in o.covers:
-            for n in names if c == "*" else [c]:
-                if n != o.name and n in first:
-                    first[n].add(o.name)
-        for h in o.holds:
-            if h in first:
-                first[h].add(o.name)
+    first = {n: set(before) for n, before in must_go_before(pack).items()}
     for upper, lowers in resting_on(pack).items():
         for lower in lowers:
             first[lower].add(upper)
