@@ -64,10 +64,6 @@ class PlanMove(DisasmBehaviour):
         tr = self.objects.tracks.get(self.get_input("target")) if goal in ("pregrasp", "drop") else None
         return f"{goal} ({tr.label})" if tr is not None else goal
 
-    def _pick_target(self) -> int | None:
-        """The track this move would go to pick (None for any other goal)."""
-        return self.get_input("target") if self.get_input("goal") == "pregrasp" else None
-
     def _try_plan(self) -> None:
         goal = self.get_input("goal")
         try:
@@ -75,7 +71,7 @@ class PlanMove(DisasmBehaviour):
             self._planned = True
         except ConflictError as e:
             if e.blockers:
-                self.coordinator.blocked(self.robot, e.blockers, self._what(), "their motion or rest", self.now, self._pick_target())
+                self.coordinator.blocked(self.robot, e.blockers, self._what(), "their motion or rest", self.now)
             if self.now >= self._give_up_at:
                 self._error = str(e)
             self._retry_at = self.now + self.params.conflict_retry_s
@@ -84,7 +80,7 @@ class PlanMove(DisasmBehaviour):
             self._error = str(e)
             blocked = isinstance(e, BlockedError)
             if blocked and e.blockers:
-                self.coordinator.blocked(self.robot, e.blockers, self._what(), "rest pose or claimed corridor", self.now, self._pick_target())
+                self.coordinator.blocked(self.robot, e.blockers, self._what(), "rest pose or claimed corridor", self.now)
             if goal == "pregrasp":
                 start = self.sv.motion.start_q(self.robot)
                 from_home = bool(np.allclose(start, self.sv.cell.robot(self.robot).home_q, atol=1e-6))
@@ -109,7 +105,7 @@ class PlanMove(DisasmBehaviour):
             raise MotionError(f"unknown goal '{goal}' (goals: {', '.join(GOALS)})")
         tr = self.objects.tracks[self.get_input("target")]
         if goal == "drop":
-            self._drop_poses = pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m, sv.removals.drop_points())
+            self._drop_poses = pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m)
             return motion.ik_goal(robot, self._drop_poses, q_ref)
         ignore = pick.stack_bodies(motion, self.objects, tr, p.hover_m)
         others = motion.others_rest(robot)

@@ -61,7 +61,6 @@ class RankTargets(DisasmBehaviour):
             model.covered,
             self._port_or_param("reach_fraction", "reach_fraction") * UR10_REACH_M,
             include_blocked=blocked_count,
-            waited_for=self.coordinator.waited_for(self.robot),
         )
         return [c.track for c in ranked]
 

@@ -81,8 +81,7 @@ class VacuumGrasp(DisasmBehaviour):
                 return
             self._segment = None
             if e.blockers:
-                self.coordinator.blocked(self.robot, e.blockers, f"{label} ({self._track.label})", "in the way of the vertical move", self.now,
-                                         self._track.id if label == "approach" else None)
+                self.coordinator.blocked(self.robot, e.blockers, f"{label} ({self._track.label})", "in the way of the vertical move", self.now)
             self._retry_at = self.now + self.params.conflict_retry_s
             if self.now >= self._give_up_at:
                 self._pending = None

@@ -120,20 +120,15 @@ def rank_candidates(
     covered: Callable[[Track], bool],
     reach_m: float,
     include_blocked: bool = False,
-    waited_for: Iterable[int] = (),
 ) -> list[Candidate]:
     """The targets ``me`` may take now, best first (``include_blocked``: also those only other robots are in
     the way of). Never one another robot has claimed or holds, one seen only in part or before what lay on it
-    was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for. ``waited_for``:
-    tracks other robots wait to pick (only robots are in their way); they crowd ``me`` as what is being picked
-    does."""
+    was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for."""
     if not active:
         return []
     others = list(others)
     priority = {c: i for i, c in enumerate(classes)}
-    waited = set(waited_for)
-    busy_at = [t.grasp_point[:2] for t in active
-               if t.owner != me.name and (t.state in (TrackState.CLAIMED, TrackState.GRASPED) or t.id in waited)]
+    busy_at = [t.grasp_point[:2] for t in active if t.state in (TrackState.CLAIMED, TrackState.GRASPED) and t.owner != me.name]
     shoulder = me.shoulder
     # what gates the policy (the paper's "nothing of a lower class while a higher one remains"): not what no
     # robot can take (out of every reach, no bin for it, or every robot with a bin just failed to reach it: a

@@ -42,7 +42,6 @@ class Coordinator:
     down: set[str] = field(default_factory=set)  # robots stopped for good (an injected fault): they cannot yield
     fixed: set[str] = field(default_factory=set)  # down robots that stand still and wait on nobody: obstacles for now
     failed_at: dict[str, bytes] = field(default_factory=dict)  # robot -> the start from which it last failed to reach a target
-    wanted: dict[str, int] = field(default_factory=dict)  # waiter -> the track it waits to pick (while its wait stands)
     _removed: int = 0  # objects removed at the last update (a change ends the targets given up)
 
     def __post_init__(self) -> None:
@@ -50,24 +49,15 @@ class Coordinator:
             self.watchdog = StallWatchdog(self.params.stall_s)
 
     # ------------------------------------------------------------ reports from behaviours
-    def blocked(self, robot: str, blockers: set[str] | frozenset[str], what: str, why: str, now: float, track_id: int | None = None) -> None:
-        """Only ``blockers`` stand between ``robot`` and ``what`` (the pick of ``track_id``, when it is one)."""
+    def blocked(self, robot: str, blockers: set[str] | frozenset[str], what: str, why: str, now: float) -> None:
+        """Only ``blockers`` stand between ``robot`` and ``what``."""
         self.graph.wait(robot, set(blockers), what, why, now)
         self.refreshed[robot] = now
-        if track_id is not None:
-            self.wanted[robot] = track_id
-
-    def waited_for(self, robot: str) -> list[int]:
-        """The tracks other robots wait to pick, kept out of their way only by robots in theirs: allocation
-        counts them as being picked (a robot that takes the target beside one keeps its waiter out in turn,
-        and the waiter, kept out by one robot after another, would wait for ever)."""
-        return sorted({t for r, t in self.wanted.items() if r != robot})
 
     def committed(self, robot: str, now: float) -> None:
         """``robot`` committed a motion: it waits on nobody now."""
         self.graph.clear(robot)
         self.refreshed.pop(robot, None)
-        self.wanted.pop(robot, None)
         self.last_commit[robot] = now
 
     def grasped(self, robot: str) -> None:
@@ -146,7 +136,6 @@ class Coordinator:
         self.down.add(robot)
         self.graph.clear(robot)
         self.refreshed.pop(robot, None)
-        self.wanted.pop(robot, None)
         if self.orders.pop(robot, None) is not None:
             self.history.append((now, f"{robot} is down: its yield order ends"))
 
@@ -176,7 +165,6 @@ class Coordinator:
         for waiter in [w for w, t in self.refreshed.items() if now - t > stale_after]:
             self.graph.clear(waiter)
             del self.refreshed[waiter]
-            self.wanted.pop(waiter, None)
         for robot, o in list(self.orders.items()):
             b = o.beneficiary
             done = self.grasps.get(b, 0) > o.grasps_at_order

@@ -51,19 +51,6 @@ def test_crowding_keeps_a_robot_away_from_what_another_is_picking():
     assert _rank([beside, apart, busy], policy=PhysicalCost(crowd_weight=0.0))[0] == 1
 
 
-def test_what_another_robot_waits_to_pick_crowds_like_what_it_is_picking():
-    # the right robot waits for #3 (robots in its way): the left one takes the target away from it, so that
-    # it does not keep the waiter out in turn when the robot now in its way moves on
-    beside = _track(1, "leaf_cell", -0.10, 0.0)
-    apart = _track(2, "leaf_cell", -0.10, 0.30)
-    waited = _track(3, "leaf_cell", -0.10, -0.05)
-    assert _rank([beside, apart, waited], policy=PhysicalCost(crowd_weight=5.0))[0] == 1
-    assert _rank([beside, apart, waited], policy=PhysicalCost(crowd_weight=5.0), waited_for=[3])[0] == 2
-    # the robot that claimed the waited-for target itself is not crowded by it
-    mine = _track(3, "leaf_cell", -0.10, -0.05, state=TrackState.CLAIMED, owner="left")
-    assert _rank([beside, apart, mine], policy=PhysicalCost(crowd_weight=5.0), waited_for=[3])[0] == 1
-
-
 def test_hold_offs_bins_reach_cover_and_stale_views_filter_every_policy():
     h = HoldOffs()
     h.hold_off("left", 1, until=1.0, now=0.0, blocked=True)

@@ -174,17 +174,3 @@ def test_failures_to_reach_from_elsewhere_than_home_do_not_count_towards_leaving
     for k in range(10):
         co.hold_off("ur10_2", 9, 2.0 + 4 * k, blocked=False, from_home=False)  # wound round at a bin
     assert not co.left_to_down(9, ["ur10_2"])
-
-
-def test_what_a_robot_waits_to_pick_is_known_to_the_others_until_it_moves_or_stops_reporting():
-    co = Coordinator(CoordinationParams(), ("ur10_1", "ur10_2", "ur10_3"))
-    co.blocked("ur10_3", {"ur10_1"}, "pregrasp (screw#7)", "rest pose", 0.0, track_id=7)
-    co.blocked("ur10_2", {"ur10_1"}, "home", "their motion", 0.0)  # not a pick: nothing wanted
-    assert co.waited_for("ur10_1") == [7] and co.waited_for("ur10_2") == [7]
-    assert co.waited_for("ur10_3") == []  # its own wait does not crowd it
-    co.committed("ur10_3", 0.5)
-    assert co.waited_for("ur10_1") == []
-    co.blocked("ur10_3", {"ur10_1"}, "pregrasp (screw#7)", "rest pose", 1.0, track_id=7)
-    p = co.params
-    co.update(1.0 + p.blocked_hold_s + p.idle_poll_s + 1.5, set(), set(), 0)  # not reported again: the wait is over
-    assert co.waited_for("ur10_1") == []
