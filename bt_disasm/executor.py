@@ -383,7 +383,7 @@ class Episode:
             "total": len(objects),
             "makespan_s": _r(max((o["t_drop"] for o in objects if o["t_drop"] is not None), default=0.0)),
             "serial_s": _serial_s(objects, self.pack),
-            "critical_path_s": _r(cp) if (cp := critical_path_s(objects, must_go_first(self.pack))) is not None else None,
+            "critical_path_s": _critical_path_s(objects, self.pack),
             "sim_time_s": _r(w.time),
             "collisions": len(self.monitor.collisions),
             "protective_stops": len(self.monitor.protective_stops),
@@ -420,6 +420,12 @@ def _serial_s(objects: list[dict], pack: PackConfig) -> float | None:
     """When what covers everything was grasped (nothing else can start before): the serial part of the work."""
     grasps = [o["t_grasp"] for o, spec in zip(objects, pack.objects) if "*" in spec.covers and o["t_grasp"] is not None]
     return _r(max(grasps)) if grasps else None
+
+
+def _critical_path_s(objects: list[dict], pack: PackConfig) -> float | None:
+    """The longest chain of picks the pack's precedence forces, timed by this run (``coordination.bounds``)."""
+    cp = critical_path_s(objects, must_go_first(pack))
+    return _r(cp) if cp is not None else None
 
 
 def _r(x: float, nd: int = 3) -> float:
