@@ -105,7 +105,7 @@ class PlanMove(DisasmBehaviour):
             raise MotionError(f"unknown goal '{goal}' (goals: {', '.join(GOALS)})")
         tr = self.objects.tracks[self.get_input("target")]
         if goal == "drop":
-            self._drop_poses = pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m)
+            self._drop_poses = pick.drop_poses(motion, sv.cell, robot, tr, p.drop_fit_m, sv.removals.drop_points())
             return motion.ik_goal(robot, self._drop_poses, q_ref)
         ignore = pick.stack_bodies(motion, self.objects, tr, p.hover_m)
         others = motion.others_rest(robot)

@@ -298,10 +298,11 @@ class Episode:
 
     # ------------------------------------------------------------------ report
     def object_in_bin(self, name: str) -> str | None:
-        """The bin that holds object ``name`` now (ground truth), or None."""
+        """The bin that holds object ``name`` now (ground truth), or None: one that went through the bin's floor
+        (its centre below the table's top) is in none."""
         pos, _ = self.world.object_pose(name)
         b = self.cell.bin_at(pos[0], pos[1])
-        return b.name if b is not None and pos[2] <= b.size[2] + 0.02 else None
+        return b.name if b is not None and 0.0 <= pos[2] <= b.size[2] + 0.02 else None
 
     def report(self) -> dict:
         sv = self.services

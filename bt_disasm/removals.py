@@ -23,6 +23,7 @@ class ObjectRecord:
     t_drop: float | None = None
     t_end: float | None = None
     path_length_m: float = 0.0
+    drop_xy: tuple[float, float] | None = None  # where the tool released it (world x, y)
 
 
 @dataclass
@@ -47,10 +48,14 @@ class RemovalLog:
         if rec is not None:
             rec.name, rec.t_grasp = name, t
 
-    def dropped(self, robot: str, t: float) -> None:
+    def dropped(self, robot: str, t: float, xy: tuple[float, float] | None = None) -> None:
         rec = self._current.get(robot)
         if rec is not None:
-            rec.t_drop = t
+            rec.t_drop, rec.drop_xy = t, xy
+
+    def drop_points(self) -> list[tuple[float, float]]:
+        """Where every object so far was released (world x, y): the bins' fill, for the next drop's spot."""
+        return [r.drop_xy for r in self.records if r.drop_xy is not None]
 
     def home(self, robot: str, t: float) -> None:
         """Back home: a removal dropped and not ended yet ends here."""

@@ -177,6 +177,8 @@ class SimObject:
     removed: bool = False
     dynamic: bool = False
     still_steps: int = 0  # consecutive physics steps at rest while dynamic and free
+    speed: float = 0.0  # m/s at the end of the last physics step, while dynamic and free (sets the sub-steps)
+    fallen: bool = False  # fell through the table (the simulator let it tunnel): out of the world, frozen
 
 
 class World:
@@ -274,7 +276,7 @@ class World:
                 o.body, -1, mass=o.spec.mass, restitution=0.0, rollingFriction=0.002, spinningFriction=0.002,
                 linearDamping=0.2, angularDamping=0.2, physicsClientId=self.client,
             )
-            o.dynamic, o.still_steps = True, 0
+            o.dynamic, o.still_steps, o.speed = True, 0, 0.0
 
     def freeze(self, name: str) -> None:
         o = self.objects[name]
@@ -289,6 +291,11 @@ class World:
             if not o.dynamic or name in held:
                 continue
             v, w = p.getBaseVelocity(o.body, physicsClientId=self.client)
+            o.speed = float(np.linalg.norm(v))
+            if p.getBasePositionAndOrientation(o.body, physicsClientId=self.client)[0][2] < -self.cell.table_size[2]:
+                o.fallen = True  # below the table: nothing will stop it, and it is in no bin
+                self.freeze(name)
+                continue
             o.still_steps = o.still_steps + 1 if max(map(abs, v + w)) < 0.01 else 0
             if o.still_steps and self._on_a_robot(o.body):
                 o.still_steps = 0  # resting on an arm (a cable left on the cup at release): it falls once the arm moves
@@ -322,7 +329,14 @@ class World:
                 if not np.array_equal(q, r.q):
                     self._set_q(r, q)
             self._carry()
-            p.stepSimulation(physicsClientId=c)
+            k = self._substeps()
+            if k == 1:
+                p.stepSimulation(physicsClientId=c)
+            else:
+                p.setPhysicsEngineParameter(fixedTimeStep=self.physics_dt / k, physicsClientId=c)
+                for _ in range(k):
+                    p.stepSimulation(physicsClientId=c)
+                p.setPhysicsEngineParameter(fixedTimeStep=self.physics_dt, physicsClientId=c)
             self.time = t
             self.steps += 1
             self._settle()
@@ -333,6 +347,24 @@ class World:
                 self.on_physics_step(self)
 
     on_physics_step = None  # set by the executor's safety monitor
+
+    MAX_SUBSTEPS = 32
+    SUBSTEP_MAX_M = 0.002  # with half the thinnest size alone, an upright screw's face went 5 mm into a bin floor
+
+    def _substeps(self) -> int:
+        """Physics sub-steps for the next step: enough that no free object moves more than half its thinnest
+        size, nor more than ``SUBSTEP_MAX_M``, in one. Why: PyBullet's bodies get no continuous collision
+        detection, and an object dropped into a bin reaches 2-3 m/s, 4-5 cm a step at 60 Hz: it went through the
+        1 cm bin floor into the table, or through the table and out of the world. Only falls pay for the
+        sub-steps; a resting pack steps once."""
+        held = {obj for obj, _ in self.attached.values()}
+        k = 1
+        for name, o in self.objects.items():
+            if o.dynamic and name not in held:
+                thin = min(o.spec.size) if o.spec.shape == "box" else min(2 * o.spec.size[0], o.spec.size[1])
+                reach = (o.speed + 9.81 * self.physics_dt) * self.physics_dt  # as far as it can go this step
+                k = max(k, int(np.ceil(reach / min(thin / 2, self.SUBSTEP_MAX_M))))
+        return min(k, self.MAX_SUBSTEPS)
 
     def close(self) -> None:
         if p.isConnected(self.client):

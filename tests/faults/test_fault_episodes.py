@@ -95,15 +95,16 @@ def test_the_recording_shows_every_fault(tmp_path):
     assert all("fault: grasp" in t for t in texts)
 
 
-def test_a_screw_a_downed_robot_holds_over_a_wrong_bin_stays_on_its_cup_and_its_cable_is_taken():
-    # generated:3 seed 2: ur10_2 goes down at 25.8 s carrying Screw_1 over a leaf-cell bin on its way to the screw
-    # bin. Let go there, the screw went into the wrong bin; it stays on the cup. Before a screw once taken out
-    # stayed out, the cable it held stayed fastened and ur10_1 tried it until the stall watchdog
-    r = _run(pack="generated:3", seed=2, faults="robot_down=ur10_2@0-60")
+def test_a_screw_a_downed_robot_holds_stays_on_its_cup_and_its_cable_is_taken():
+    # generated:5 seed 2: ur10_2 goes down at 25.8 s with Screw_3 (one of three that fasten Cable_2) on its cup,
+    # over the pack, where a slip would land on what lies below: the cup keeps it. Before a screw once taken out
+    # stayed out, the cable it held stayed fastened and ur10_1 tried it until the stall watchdog. (Over a bin of
+    # another class the cup keeps what it holds too: tests/faults/test_runtime.py.)
+    r = _run(pack="generated:5", seed=2, faults="robot_down=ur10_2@0-60")
     assert r["stall"] is None and r["collisions"] == 0
-    assert r["faults"]["dropped_outside_tray"] == [] and r["faults"]["only_down_robots_can_take"] == ["Screw_1"]
+    assert r["faults"]["dropped_outside_tray"] == [] and r["faults"]["only_down_robots_can_take"] == ["Screw_3"]
     reasons = {o["name"]: (o["reason"], o["held_by"]) for o in r["objects"] if o["reason"] is not None}
-    assert reasons == {"Screw_1": ("held", "ur10_2")}  # the cable it held is in its bin
+    assert reasons == {"Screw_3": ("held", "ur10_2")}  # the cable it held is in its bin
     assert not any(o["bin"] and not o["in_correct_bin"] for o in r["objects"])  # nothing in a wrong bin
     (down,) = r["faults"]["injected"]
-    assert down["outcome"] == "recovered" and "still holding Screw_1 (over cell_bin_2, a bin for leaf_cell)" in down["detail"]
+    assert down["outcome"] == "recovered" and "still holding Screw_3" in down["detail"]
