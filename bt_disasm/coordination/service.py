@@ -173,7 +173,8 @@ class Coordinator:
             moved_on = robot not in self.graph.blockers(b) and b in settled and now - quiet_since > p.yield_after_s
             if o.parked_at is not None and (done or moved_on) or now - o.since > p.park_hold_max_s:
                 del self.orders[robot]
-                said.append(f"{robot} may come back ({b} {'has its object' if done else 'no longer waits on it'})")
+                why = "has its object" if done else "no longer waits on it" if moved_on else f"still waits; the order stood {p.park_hold_max_s:.0f} s, the most"
+                said.append(f"{robot} may come back ({b} {why})")
         free = {r for r in hands_free if r not in self.orders and r not in self.down}
         decided = self.graph.resolve(now, p.yield_after_s, settled, free, list(self.robots), set(self.orders))
         if decided is not None:

@@ -45,6 +45,10 @@ class MotionOptions:
     safety_distance_m: float = 0.03
     plan_margin_extra_m: float = 0.03  # margin on top of the safety distance for sampled checks
     check_dt_s: float = 1.0 / 60.0
+    # a plan was checked against where the others rest, at the planner's joint resolution; sampled again in time
+    # by the commitment check, it may come a little closer between the planner's states: against a robot at
+    # rest, a shortfall up to this is the planner's to judge (it is not a conflict that waiting could end)
+    rest_graze_m: float = 0.01
     delay_step_s: float = 0.1
     max_delay_s: float = 30.0
     cartesian_step_m: float = 0.01
@@ -397,7 +401,10 @@ class MotionService:
             qs = {robot: mine[k], **{n: v[k] for n, v in theirs.items()}}
             if self.scene.min_robot_distance(qs, margin, focus=robot) < margin - 1e-9:
                 near = {n: self.scene.min_robot_distance({robot: mine[k], n: theirs[n][k]}, margin) for n in theirs}
-                return float(t), min(near, key=near.get)
+                # against a robot at rest (its commitments over), a graze the planner let pass is no conflict
+                short = {n: d for n, d in near.items() if d < margin - (self.opts.rest_graze_m if t >= others[n].busy_until else 0.0) - 1e-9}
+                if short:
+                    return float(t), min(short, key=short.get)
         return None
 
 

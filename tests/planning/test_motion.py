@@ -93,3 +93,44 @@ def test_a_goal_blocked_only_by_another_robot_raises_blocked_not_unreachable(set
     with pytest.raises(MotionError) as info:
         motion.ik_goal("ur10_2", motion.tool_poses_down("ur10_2", np.array([0.0, 0.0, -0.2]), 0.0), motion.start_q("ur10_2"))
     assert not isinstance(info.value, BlockedError)
+
+
+def _ur10_2_at_distance(motion, scene, q1, target_m):
+    """A configuration of ur10_2 reaching towards ur10_1 (resting at ``q1``) that is ``target_m`` from it."""
+    tip = scene.arms["ur10_1"].kin.tool_pose(q1)[:3, 3]
+    start = motion.start_q("ur10_2")
+
+    def at(f):  # from 0.35 m beside ur10_1's tool, towards it, 0.15 m up
+        arm = scene.arms["ur10_2"]  # IK alone: ik_goal keeps out of the margin
+        T = motion.tool_poses_down("ur10_2", tip + np.array([0.35 * (1 - f), 0.0, 0.15]), 0.0)[0]
+        q = arm.kin.ik_tool_candidates(T, start, arm.lower, arm.upper)[0]
+        return q, scene.min_robot_distance({"ur10_1": q1, "ur10_2": q}, 1.0)
+
+    lo, hi = 0.0, 1.0  # distance falls as f grows
+    for _ in range(30):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if at(mid)[1] > target_m else (lo, mid)
+    return at(lo)
+
+
+def test_a_graze_of_a_robot_at_rest_that_the_planner_let_pass_is_not_waited_on(setup):
+    # generated:103, four robots: a straight move to the bin came 0.5 mm inside the margin of a robot at rest,
+    # between two states the planner had checked; the commitment check then refused it every retry, and
+    # waiting could not help (the other was not going anywhere): the run stalled
+    from bt_disasm.planning.errors import ConflictError
+    from bt_disasm.planning.trajectory import time_parameterize
+
+    world, scene, motion = setup
+    g1 = _goal(motion, "ur10_1", [0.0, 0.05, 0.22])
+    motion.commit("ur10_1", motion.plan_to("ur10_1", g1, "reach"), "reach")
+    margin, graze = motion.opts.robot_margin, motion.opts.rest_graze_m
+    start = motion.start_q("ur10_2")
+    near, d = _ur10_2_at_distance(motion, scene, g1, margin - graze / 2)
+    assert margin - graze < d < margin
+    seg = motion.commit("ur10_2", time_parameterize(np.vstack([start, near]), motion.opts.vmax, motion.opts.amax, method="trapezoid"), "reach")
+    assert seg.start == pytest.approx(world.time)  # at once: ur10_1 is at rest by then, and the graze is within the tolerance
+    motion.controller("ur10_2").truncate(world.time, start)
+    closer, d = _ur10_2_at_distance(motion, scene, g1, margin - 2 * graze)
+    assert d < margin - graze
+    with pytest.raises(ConflictError):
+        motion.commit("ur10_2", time_parameterize(np.vstack([start, closer]), motion.opts.vmax, motion.opts.amax, method="trapezoid"), "reach")
