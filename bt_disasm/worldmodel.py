@@ -108,6 +108,11 @@ class Track:
         return half @ R.T + np.array([cx, cy])
 
 
+# two top faces this close in height are one surface: well under the thinnest object (a 5 mm plate lies 5.5 mm
+# above the leaf cell it covers), well over the detector's error on a top face's height (under a millimetre)
+LEVEL_M = 0.002
+
+
 def _view_quality(v) -> int:
     """2: whole view, 1: partial (image border, beside a robot), 0: hidden in part by something above it."""
     return 0 if v.occluded else (1 if v.partial else 2)
@@ -192,7 +197,10 @@ class WorldModel:
                     partial=d.partial,
                     occluded=d.occluded,
                     cameras={d.camera},
-                    stale=self.confirm_new,
+                    # seen first beside an arm, which may hide the rest: what shows may be a sliver of something
+                    # bigger, its class guessed from the sliver (generated:115: a leaf cell's edge taken for a
+                    # plate and picked at once); a second sighting confirms it
+                    stale=self.confirm_new or d.beside_robot,
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
@@ -217,6 +225,7 @@ class WorldModel:
                 tr.misses = 0
             seen_ids.add(tr.id)
             touched.append(tr)
+        self._supersede_pieces([tr for tr in touched if _view_quality(tr) == 2])
         if view_check is not None:
             for tr in list(self.tracks.values()):
                 if tr.state == TrackState.DETECTED and tr.id not in seen_ids and view_check(tr):
@@ -225,6 +234,17 @@ class WorldModel:
                         tr.state = TrackState.LOST
         self.version += 1
         return touched
+
+    def _supersede_pieces(self, whole: list[Track]) -> None:
+        """Two objects do not share one top face: a track of another class lying level with one just seen
+        whole (within ``LEVEL_M``) and mostly inside its footprint is a piece of it, misread (the corner of a
+        leaf cell beside an arm, taken for a plate, was picked and put in the plate bin). It is dropped."""
+        for tr in whole:
+            area = tr.footprint[2] * tr.footprint[3]
+            for o in self.active():
+                if (o.state == TrackState.DETECTED and o.object_class != tr.object_class and abs(o.top_z - tr.top_z) <= LEVEL_M
+                        and o.footprint[2] * o.footprint[3] < area and footprint_overlap(o, tr) >= 0.5):
+                    o.state = TrackState.LOST
 
     def _found_again(self, tr: Track, radius_m: float = 0.15) -> None:
         """A new track of a missing object's class near where it fell: that object is found again."""

@@ -111,3 +111,37 @@ def test_services_give_the_world_model_the_gate_of_the_pack_tray():
     for o in pack.objects:  # every object of the pack, where the pack file puts it, is admitted
         x, y, z = pack.world_xyz(o)
         assert m.tray.admits(x, y, z + o.half_height), o.name
+
+
+def _piece(cls: str, z: float, cx: float, cy: float, sx: float, sy: float, partial: bool = False, beside_robot: bool = False) -> Detection:
+    return Detection(cls, 0.9, "r", (0.0, 0.0), (0, 0, 1, 1), np.array([cx, cy, z]), (cx, cy, sx, sy, 0.0), z, 200, partial or beside_robot,
+                     beside_robot=beside_robot)
+
+
+def test_a_track_seen_first_beside_an_arm_waits_for_a_second_sighting():
+    # generated:115: the visible strip of a leaf cell beside an arm, read as a plate, was picked at once
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (strip,) = m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, beside_robot=True)], 1.0, tools=[])
+    assert strip.stale
+    m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, beside_robot=True)], 2.0, tools=[])
+    assert not strip.stale  # seen again: it is there
+    (whole,) = m.update([_piece("leaf_cell", 0.03, -0.2, 0.1, 0.16, 0.18)], 1.0, tools=[])
+    assert not whole.stale
+    (cover,) = m.update([_piece("battery_top", 0.12, 0.0, 0.0, 0.3, 0.2, partial=True)], 1.0, tools=[])
+    assert not cover.stale  # cut by the image border only: nothing hides the rest
+
+
+def test_a_smaller_track_of_another_class_level_with_an_object_seen_whole_is_a_piece_of_it():
+    # generated:134: the corner of a bottom leaf cell, read as a plate; the whole cell seen later, level with it
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (corner,) = m.update([_piece("plate", 0.0197, 0.25, 0.043, 0.018, 0.03)], 1.0, tools=[])
+    (plate_on_cell,) = m.update([_piece("plate", 0.0197 + 0.0055, 0.15, -0.02, 0.09, 0.044)], 1.0, tools=[])
+    (cell,) = m.update([_piece("leaf_cell", 0.0197, 0.183, -0.024, 0.178, 0.167)], 2.0, tools=[])
+    assert corner.state == TrackState.LOST  # one top face, one object
+    assert plate_on_cell.state == TrackState.DETECTED  # 5.5 mm higher: it lies on the cell
+    assert m.covered(cell)
+    # seen only in part, the cell proves nothing about what lies level beside it
+    m2 = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (corner2,) = m2.update([_piece("plate", 0.0197, 0.25, 0.043, 0.018, 0.03)], 1.0, tools=[])
+    m2.update([_piece("leaf_cell", 0.0197, 0.183, -0.024, 0.178, 0.167, partial=True)], 2.0, tools=[])
+    assert corner2.state == TrackState.DETECTED
