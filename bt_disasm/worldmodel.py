@@ -168,10 +168,11 @@ class WorldModel:
         return [o for o in self.active() if o.id != track.id and o.top_z > track.top_z + 0.002 and footprint_overlap(o, track) > 0.02]
 
     # ---------------------------------------------------------------- updates
-    def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None) -> list[Track]:
+    def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None, passing: bool = False) -> list[Track]:
         """Fuse one camera's detections. ``tools``: tool-tip positions of all robots (proprioception) so
         objects being carried are not mistaken for new ones. ``view_check(track) -> bool`` says whether the
-        camera should have seen a track (in view, not occluded); unseen ones accumulate misses."""
+        camera should have seen a track (in view, not occluded); unseen ones accumulate misses. ``passing``:
+        the look is from a passing pose (not the robot's home, whose view is planned to take in the tray)."""
         touched: list[Track] = []
         seen_ids: set[int] = set()
         for d in detections:
@@ -197,10 +198,11 @@ class WorldModel:
                     partial=d.partial,
                     occluded=d.occluded,
                     cameras={d.camera},
-                    # seen first beside an arm, which may hide the rest: what shows may be a sliver of something
-                    # bigger, its class guessed from the sliver (generated:115: a leaf cell's edge taken for a
-                    # plate and picked at once); a second sighting confirms it
-                    stale=self.confirm_new or d.beside_robot,
+                    # seen first only in part from a passing view (cut by its border, beside an arm): what shows
+                    # may be the edge of something bigger, its class guessed from the edge (generated:115: a leaf
+                    # cell's edge at the border of a look from the bin, taken for a plate and picked at once); a
+                    # second sighting confirms it. A home view is the same every time: a second adds nothing
+                    stale=self.confirm_new or (passing and d.partial),
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1

@@ -43,7 +43,6 @@ class Detection:
     occluded: bool = False  # something well above it (an arm, a carried object) hides part of it
     instance_hint: int | None = None  # oracle only: the simulator's body id (never used for association)
     mask: np.ndarray | None = field(default=None, repr=False)
-    beside_robot: bool = False  # partial because an arm's pixels border it: what shows may be a sliver of something bigger
 
 
 def deproject(us: np.ndarray, vs: np.ndarray, depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray) -> np.ndarray:
@@ -143,8 +142,8 @@ def detection_from_mask(
     y0, y1, x0, x1 = max(0, int(vs.min()) - 2), min(h, int(vs.max()) + 3), max(0, int(us.min()) - 2), min(w, int(us.max()) + 3)
     sub = mask[y0:y1, x0:x1]
     ring = cv2.dilate(sub.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool) & ~sub
-    beside_robot = bool(blocked is not None and (ring & blocked[y0:y1, x0:x1]).any())
-    partial = partial or beside_robot
+    if blocked is not None and not partial:
+        partial = bool((ring & blocked[y0:y1, x0:x1]).any())
     rv, ru = np.nonzero(ring)
     rv, ru = rv + y0, ru + x0
     rz = deproject(ru.astype(np.float64), rv.astype(np.float64), depth[rv, ru].astype(np.float64), K, T_world_cam)[:, 2]
@@ -165,5 +164,4 @@ def detection_from_mask(
         occluded=occluded,
         instance_hint=instance_hint,
         mask=mask,
-        beside_robot=beside_robot,
     )
