@@ -41,9 +41,7 @@ class Perceive(DisasmBehaviour):
                 return True  # only ever seen half hidden, and not found again with a clear view: a phantom
             return bool(image.depth_m[v, u] > pc[2] + MISSED_BELOW_M)
 
-        home = np.asarray(sv.cell.robot(robot).home_q, dtype=float)
-        passing = not np.allclose(sv.world.robots[robot].controller.final_q, home, atol=1e-6)
-        touched = self.objects.update(detections, sv.world.time, tools, missed, passing)
+        touched = self.objects.update(detections, sv.world.time, tools, missed, passing=not sv.motion.at_home(robot))
         self.objects_written()
         sv.last_frames[robot] = (image, detections)
         self.feedback_message = f"{len(detections)} detections, {len(touched)} tracks updated"

@@ -83,7 +83,7 @@ class PlanMove(DisasmBehaviour):
                 self.coordinator.blocked(self.robot, e.blockers, self._what(), "rest pose or claimed corridor", self.now)
             if goal == "pregrasp":
                 start = self.sv.motion.start_q(self.robot)
-                from_home = bool(np.allclose(start, self.sv.cell.robot(self.robot).home_q, atol=1e-6))
+                from_home = self.sv.motion.at_home(self.robot)
                 self.coordinator.hold_off(self.robot, self.get_input("target"), self.now, blocked, e.blockers if blocked else frozenset(), from_home)
                 if not blocked:
                     self.coordinator.failed_from(self.robot, start.tobytes())

@@ -126,7 +126,7 @@ class AwaitLook(TargetKnown):
             max(now, sv.world.robots[o.name].controller.busy_until)
             for o in sv.cell.robots
             # at home or on its way there: it looks on arrival
-            if o.name != robot and not (sv.faults and sv.faults.is_down(o.name)) and np.allclose(sv.world.robots[o.name].controller.final_q, o.home_q, atol=1e-6)
+            if o.name != robot and not (sv.faults and sv.faults.is_down(o.name)) and sv.motion.at_home(o.name)
         ]
         if not looks:
             return

@@ -152,6 +152,10 @@ class MotionService:
     def start_q(self, robot: str) -> np.ndarray:
         return self.controller(robot).final_q
 
+    def at_home(self, robot: str) -> bool:
+        """Does ``robot`` rest (or will it, once its committed motion ends) at its home posture?"""
+        return bool(np.allclose(self.start_q(robot), self.world.robots[robot].home_q, atol=1e-6))
+
     def situation(self, robot: str) -> tuple:
         """What a plan for ``robot`` depends on: the scene, where it starts, where the others will rest. Two
         queries in the same situation plan the same (PlanMove reuses a plan; a failed query is not repeated)."""
