@@ -83,6 +83,9 @@ class Track:
     partial: bool = False
     occluded: bool = False  # its best view so far was partly hidden by something above it
     stale: bool = False  # what lay on it has been lifted away since it was last seen: look again first
+    # seen once, only in part, from a passing pose: perhaps the edge of something bigger, its class guessed from the
+    # edge. Not picked, covering nothing and no work until a second sighting confirms it (a phantom never is)
+    provisional: bool = False
     state: TrackState = TrackState.DETECTED
     owner: str | None = None
     misses: int = 0
@@ -156,8 +159,8 @@ class WorldModel:
         return [t for t in self.tracks.values() if t.state in ACTIVE]
 
     def unfinished(self) -> list[Track]:
-        """Tracks not yet removed (including those held by a gripper)."""
-        return [t for t in self.tracks.values() if t.state in (*ACTIVE, TrackState.GRASPED)]
+        """Tracks not yet removed (including those held by a gripper), but the provisional."""
+        return [t for t in self.tracks.values() if t.state in (*ACTIVE, TrackState.GRASPED) and not t.provisional]
 
     def covered(self, track: Track) -> bool:
         """Another active track lies on top of this one (screws on cables, cables on the module)."""
@@ -165,7 +168,8 @@ class WorldModel:
 
     def covering(self, track: Track) -> list[Track]:
         """The active tracks that lie on top of this one."""
-        return [o for o in self.active() if o.id != track.id and o.top_z > track.top_z + 0.002 and footprint_overlap(o, track) > 0.02]
+        return [o for o in self.active() if o.id != track.id and not o.provisional and o.top_z > track.top_z + 0.002
+                and footprint_overlap(o, track) > 0.02]
 
     # ---------------------------------------------------------------- updates
     def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None, passing: bool = False) -> list[Track]:
@@ -198,11 +202,12 @@ class WorldModel:
                     partial=d.partial,
                     occluded=d.occluded,
                     cameras={d.camera},
+                    stale=self.confirm_new,
                     # seen first only in part from a passing view (cut by its border, beside an arm): what shows
-                    # may be the edge of something bigger, its class guessed from the edge (generated:115: a leaf
-                    # cell's edge at the border of a look from the bin, taken for a plate and picked at once); a
-                    # second sighting confirms it. A home view is the same every time: a second adds nothing
-                    stale=self.confirm_new or (passing and d.partial),
+                    # may be the edge of something bigger (generated:115: a leaf cell's edge at the border of a
+                    # look from the bin, taken for a plate and picked at once). A home view is the same every
+                    # time: a second one adds nothing
+                    provisional=passing and d.partial,
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
@@ -221,7 +226,7 @@ class WorldModel:
                     tr.partial, tr.occluded = d.partial, d.occluded
                 tr.observations += 1
                 tr.last_seen = t
-                tr.stale = False
+                tr.stale = tr.provisional = False
                 tr.confidence = max(tr.confidence, d.score)
                 tr.cameras.add(d.camera)
                 tr.misses = 0

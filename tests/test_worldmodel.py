@@ -117,17 +117,19 @@ def _piece(cls: str, z: float, cx: float, cy: float, sx: float, sy: float, parti
     return Detection(cls, 0.9, "r", (0.0, 0.0), (0, 0, 1, 1), np.array([cx, cy, z]), (cx, cy, sx, sy, 0.0), z, 200, partial)
 
 
-def test_a_track_seen_first_only_in_part_from_a_passing_view_waits_for_a_second_sighting():
+def test_a_track_seen_first_only_in_part_from_a_passing_view_is_provisional_until_seen_again():
     # generated:115: the strip of a leaf cell at the border of a look from the bin, read as a plate, was picked at once
     m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (cell,) = m.update([_piece("leaf_cell", 0.03, 0.1, -0.11, 0.16, 0.18)], 1.0, tools=[])
     (strip,) = m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, partial=True)], 1.0, tools=[], passing=True)
-    assert strip.stale
+    assert strip.provisional and strip not in m.unfinished()  # no work: a phantom would keep the robots waiting
+    assert not m.covered(cell)  # covering nothing (the cup's guarded descent stops on what is really there)
     m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, partial=True)], 2.0, tools=[], passing=True)
-    assert not strip.stale  # seen again (by any camera, in any view): it is there
+    assert not strip.provisional and strip in m.unfinished() and m.covered(cell)  # seen again: it is there
     (whole,) = m.update([_piece("leaf_cell", 0.03, -0.2, 0.1, 0.16, 0.18)], 1.0, tools=[], passing=True)
-    assert not whole.stale
-    (cover,) = m.update([_piece("battery_top", 0.12, 0.0, 0.0, 0.3, 0.2, partial=True)], 1.0, tools=[])
-    assert not cover.stale  # cut by the border of a home view, which the next look repeats: taken as it is
+    assert not whole.provisional
+    (cover,) = m.update([_piece("battery_top", 0.12, 0.0, 0.25, 0.3, 0.2, partial=True)], 1.0, tools=[])
+    assert not cover.provisional  # cut by the border of a home view, which the next look repeats: taken as it is
 
 
 def test_a_smaller_track_of_another_class_level_with_an_object_seen_whole_is_a_piece_of_it():

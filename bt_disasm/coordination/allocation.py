@@ -157,8 +157,8 @@ def rank_candidates(
             continue  # failed from home again and again: not before something is removed
         if not include_blocked and holdoffs.is_blocked(me.name, t.id, now):
             continue  # other robots are in the way: try another one meanwhile
-        if t.occluded or t.stale:
-            continue  # seen in part behind an arm, or before what lay on it was lifted away: look again first
+        if t.occluded or t.stale or t.provisional:
+            continue  # seen in part behind an arm or once from a passing pose, or before what lay on it was lifted away: look again first
         if t.object_class not in me.bin_classes:
             continue  # nowhere to put it: a robot with a bin for that class will take it
         if np.linalg.norm(t.grasp_point - shoulder) > reach_m or covered(t):
