@@ -3,11 +3,13 @@ the default tree and their own (learned) perception, without a collision (the tw
 test_episode.py)."""
 
 import json
+from pathlib import Path
 
 import pytest
 
 from bt_disasm.cli import main
 from bt_disasm.config import load_cell, load_pack, reach_report
+from bt_disasm.executor import RunOptions, run_episode
 
 
 @pytest.mark.parametrize("cell", ["ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"])
@@ -38,3 +40,14 @@ def test_cell_completes_the_pack(tmp_path, cell):
     assert r["collisions"] == 0
     assert len(r["robots"]) == int(cell[-1])
     assert r["min_separation_m"] >= r["safety_distance_m"]
+
+
+USER_CELLS = Path(__file__).resolve().parent / "data" / "user_cells"
+
+
+@pytest.mark.parametrize("name", ["right_angle_x2", "tee_x3", "turned_x2"])
+def test_a_cell_nobody_tuned_for_completes_a_generated_pack(name):
+    # cells a user might write: the four-robot cell without two robots (a right angle) or one (a T), and the
+    # two-robot cell turned a quarter turn (across the pack's long side)
+    r = run_episode(RunOptions(cell=str(USER_CELLS / f"{name}.yaml"), pack="generated:100", perception="oracle", time_limit_s=300.0))
+    assert r["removed"] == r["in_correct_bin"] == r["total"] and r["collisions"] == 0 and r["stall"] is None
