@@ -246,9 +246,12 @@ class WorldModel:
         """Two objects do not share one top face: a track of another class lying level with one just seen
         whole (within ``LEVEL_M``) and mostly inside its footprint is a piece of it, misread (the corner of a
         leaf cell beside an arm, taken for a plate, was picked and put in the plate bin). It is dropped."""
+        if not whole:
+            return
+        candidates = [o for o in self.active() if o.state == TrackState.DETECTED]  # once per look, not per track
         for tr in whole:
             area = tr.footprint[2] * tr.footprint[3]
-            for o in self.active():
+            for o in candidates:
                 if (o.state == TrackState.DETECTED and o.object_class != tr.object_class and abs(o.top_z - tr.top_z) <= LEVEL_M
                         and o.footprint[2] * o.footprint[3] < area and footprint_overlap(o, tr) >= 0.5):
                     o.state = TrackState.LOST
