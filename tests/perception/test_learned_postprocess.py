@@ -62,6 +62,35 @@ def test_mislabelled_patch_goes_back_to_its_face():
     assert sorted(i.class_index for i in inst) == [2, MODULE - 1]
 
 
+def test_a_patch_enclosed_by_a_face_goes_back_to_it_whatever_else_the_face_took_in():
+    # a cell being lifted off the one below, taken in with the visible part of that one: the region's median is
+    # the lifted cell's; a "plate" patch of the lower cell, enclosed by it at its height, is part of it
+    cls, bnd, z, _ = _scene()
+    cls[10:50, 10:70] = CELL
+    z[10:50, 10:70] = 0.02  # the lower cell
+    z[10:50, 10:55] = 0.2  # most of the region: the lifted cell, nearer the camera
+    cls[30:36, 58:64] = 4  # the "plate", enclosed by the lower cell's face at its own height
+    inst = instances_from_output(cls, bnd, height=z)
+    assert len(inst) == 1 and inst[0].class_index == CELL - 1
+    # a real plate on the lower cell (a height step) stays an object
+    z[30:36, 58:64] = 0.025
+    inst = instances_from_output(cls, bnd, height=z)
+    assert sorted(i.class_index for i in inst) == [3, CELL - 1]
+    # ... also when the cell's mask took in the plate's edges (2 px at the plate's height all round it)
+    z[28:38, 56:66] = 0.025
+    inst = instances_from_output(cls, bnd, height=z)
+    assert sorted(i.class_index for i in inst) == [3, CELL - 1]
+    # a patch only touching the face at its height along one side (a plate on the floor beside it) stays apart
+    cls, bnd, z, _ = _scene()
+    cls[10:50, 10:70] = CELL
+    z[10:50, 10:70] = 0.2
+    z[10:50, 60:70] = 0.02
+    cls[50:56, 62:68] = 4
+    z[50:56, 62:68] = 0.02
+    inst = instances_from_output(cls, bnd, height=z)
+    assert sorted(i.class_index for i in inst) == [3, CELL - 1]
+
+
 def test_top_face_ignores_pixels_above_it():
     K = np.array([[200.0, 0, 40], [0, 200.0, 30], [0, 0, 1]])
     T = np.eye(4)

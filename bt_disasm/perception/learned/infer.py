@@ -34,6 +34,10 @@ MERGE_MAX_UNEXPLAINED = 0.03  # share of the fragments' joint hull that may be n
 # one face, one object (see absorb_continuations)
 SAME_FACE_M = 0.002  # two regions' top heights within this and touching: one continuous face
 CONTINUATION_SHARE = 0.3  # of a region's outline that runs on into the larger face
+# ... or, whatever the larger region's own median height, a face that encloses it: this share of a ring this wide
+# at its height. A mask spills 2-3 px onto the edges of what lies on it, under half of a 6 px ring's pixels
+ENCLOSED_RING_PX = 6
+ENCLOSED_SHARE = 0.5
 # round heads that may lie a pixel or two apart (three screws on a short cable): a thin neck does not join them
 NECK_SPLIT_CLASSES = frozenset({CLASSES.index("screw")})
 # two objects of one class whose side faces meet in the image: split at the valley between their tops (see
@@ -241,9 +245,15 @@ def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np
     Why: an object's top face ends at a height step (a screw on a cable, a cable on the module, a plate on a
     cell, a cell on the one below) or at a gap (the floor between stacks). A patch of the module face the net
     labels "cable" (beside an arm, where context is cut off) or a corner of a leaf cell labelled "module"
-    has neither: it is part of the larger face around it, not an object of its own."""
+    has neither: it is part of the larger face around it, not an object of its own.
+
+    The larger region's median height must match too, unless its face encloses the region (``ENCLOSED_SHARE``
+    of a ring ``ENCLOSED_RING_PX`` wide lies on it at the region's height): a cell being lifted off the one below
+    was taken in with the visible part of that one, so the region's median was the lifted cell's, and a corner
+    of the lower cell inside it, labelled "plate", was picked as one (generated:134, three robots). The wide
+    ring tells that face from a spill: a cell's mask that took in the edges of a plate on it is at the plate's
+    height only in the ring's first pixels."""
     H, W = height.shape
-    kernel = np.ones((5, 5), np.uint8)
     info = []
     owner = np.full((H, W), -1, np.int32)
     for i, inst in enumerate(insts):
@@ -254,18 +264,18 @@ def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np
         owner[y : y + h, x : x + w][crop] = i
     order = sorted(range(len(insts)), key=lambda i: info[i]["area"])
     absorbed: dict[int, int] = {}
-    for i in order:
+
+    def ring(i: int, px: int) -> tuple[int, np.ndarray, np.ndarray]:
+        """The pixels ``px`` wide round region ``i`` (less the occluder's): how many, their owners, at its height."""
         x, y, w, h = info[i]["box"]
-        ys, xs = slice(max(0, y - 2), min(H, y + h + 2)), slice(max(0, x - 2), min(W, x + w + 2))
+        ys, xs = slice(max(0, y - px), min(H, y + h + px)), slice(max(0, x - px), min(W, x + w + px))
         mi = insts[i].mask[ys, xs]
-        ring = cv2.dilate(mi.astype(np.uint8), kernel).astype(bool) & ~mi
+        r = cv2.dilate(mi.astype(np.uint8), np.ones((2 * px + 1,) * 2, np.uint8)).astype(bool) & ~mi
         if occluder is not None:
-            ring &= ~occluder[ys, xs]
-        n_ring = int(np.count_nonzero(ring))
-        if n_ring == 0:
-            continue
-        near = owner[ys, xs][ring]
-        zr = height[ys, xs][ring]
+            r &= ~occluder[ys, xs]
+        return int(np.count_nonzero(r)), owner[ys, xs][r], np.abs(height[ys, xs][r] - info[i]["h"]) <= SAME_FACE_M
+
+    def best_of(i: int, near: np.ndarray, level: np.ndarray, need: float, same_median: bool) -> int | None:
         best, best_n = None, 0
         for j in np.unique(near[near >= 0]):
             j = int(j)
@@ -273,12 +283,23 @@ def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np
                 j = absorbed[j]
             if j == i or insts[j].class_index == insts[i].class_index or info[j]["area"] < 2 * info[i]["area"]:
                 continue
-            if abs(info[j]["h"] - info[i]["h"]) > SAME_FACE_M:
+            if same_median and abs(info[j]["h"] - info[i]["h"]) > SAME_FACE_M:
                 continue
-            n = int(np.count_nonzero((near == j) & (np.abs(zr - info[i]["h"]) <= SAME_FACE_M)))
-            if n > best_n:
+            n = int(np.count_nonzero((near == j) & level))
+            if n >= need and n > best_n:
                 best, best_n = j, n
-        if best is not None and best_n >= CONTINUATION_SHARE * n_ring:
+        return best
+
+    for i in order:
+        n_ring, near, level = ring(i, 2)
+        if n_ring == 0:
+            continue
+        best = best_of(i, near, level, CONTINUATION_SHARE * n_ring, same_median=True)
+        if best is None and np.count_nonzero((near >= 0) & level) >= ENCLOSED_SHARE * n_ring:
+            n_wide, near_w, level_w = ring(i, ENCLOSED_RING_PX)
+            best = best_of(i, near_w, level_w, ENCLOSED_SHARE * n_wide, same_median=False)
+        if best is not None:
+            x, y, w, h = info[i]["box"]
             J = insts[best]
             area = info[best]["area"] + info[i]["area"]
             bx, by, bw, bh = info[best]["box"]
