@@ -226,7 +226,10 @@ class WorldModel:
                     tr.partial, tr.occluded = d.partial, d.occluded
                 tr.observations += 1
                 tr.last_seen = t
-                tr.stale = tr.provisional = False
+                tr.stale = False
+                # seen again, whole or from home: no longer a guess. Seen in part from a passing pose again (a
+                # robot waiting there looks again and again), it is the same guess (generated:214)
+                tr.provisional = tr.provisional and passing and d.partial
                 tr.confidence = max(tr.confidence, d.score)
                 tr.cameras.add(d.camera)
                 tr.misses = 0

@@ -124,8 +124,14 @@ def test_a_track_seen_first_only_in_part_from_a_passing_view_is_provisional_unti
     (strip,) = m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, partial=True)], 1.0, tools=[], passing=True)
     assert strip.provisional and strip not in m.unfinished()  # no work: a phantom would keep the robots waiting
     assert not m.covered(cell)  # covering nothing (the cup's guarded descent stops on what is really there)
+    # seen in part from a passing pose again (generated:214: a robot waiting there looked three times): the same guess
     m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, partial=True)], 2.0, tools=[], passing=True)
+    assert strip.provisional and strip not in m.unfinished()
+    m.update([_piece("plate", 0.04, 0.1, -0.11, 0.022, 0.089, partial=True)], 3.0, tools=[])  # from home
     assert not strip.provisional and strip in m.unfinished() and m.covered(cell)  # seen again: it is there
+    (strip2,) = m.update([_piece("plate", 0.04, -0.2, 0.1, 0.022, 0.089, partial=True)], 4.0, tools=[], passing=True)
+    m.update([_piece("plate", 0.04, -0.2, 0.1, 0.022, 0.089)], 5.0, tools=[], passing=True)
+    assert strip2.provisional is False  # seen whole from a passing pose
     (whole,) = m.update([_piece("leaf_cell", 0.03, -0.2, 0.1, 0.16, 0.18)], 1.0, tools=[], passing=True)
     assert not whole.provisional
     (cover,) = m.update([_piece("battery_top", 0.12, 0.0, 0.25, 0.3, 0.2, partial=True)], 1.0, tools=[])

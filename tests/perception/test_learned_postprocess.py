@@ -91,6 +91,21 @@ def test_a_patch_enclosed_by_a_face_goes_back_to_it_whatever_else_the_face_took_
     assert sorted(i.class_index for i in inst) == [3, CELL - 1]
 
 
+def test_one_face_of_two_classes_of_like_size_is_one_object_seen_in_part():
+    # generated:214: a strip of a leaf cell at the image's border, more of it labelled "plate" than "leaf cell"
+    cls, bnd, z, _ = _scene()
+    cls[30:50, 10:70] = CELL
+    cls[36:50, 25:70] = 4  # the "plate": larger than what is left of the cell, on the same face
+    z[30:50, 10:70] = 0.04
+    inst = instances_from_output(cls, bnd, height=z)
+    assert len(inst) == 1 and inst[0].class_index == 3 and inst[0].ambiguous
+    assert inst[0].mask.sum() == 20 * 60
+    # a plate on that cell (a height step) stays apart, and neither is in doubt
+    z[36:50, 25:70] = 0.045
+    inst = instances_from_output(cls, bnd, height=z)
+    assert sorted(i.class_index for i in inst) == [3, CELL - 1] and not any(i.ambiguous for i in inst)
+
+
 def test_top_face_ignores_pixels_above_it():
     K = np.array([[200.0, 0, 40], [0, 200.0, 30], [0, 0, 1]])
     T = np.eye(4)
@@ -127,6 +142,9 @@ def test_size_prior_drops_narrow_faces():
     assert perc.detection(Instance(0, strip, 0.9), img, None) is None
     assert perc.detection(Instance(0, wide, 0.9), img, None) is not None
     assert perc.detection(Instance(1, strip, 0.9), img, None) is not None  # screws may be that narrow
+    # one face joined from two classes' regions of like size: which object it is, the image does not say
+    assert not perc.detection(Instance(0, wide, 0.9), img, None).partial
+    assert perc.detection(Instance(0, wide, 0.9, ambiguous=True), img, None).partial
 
 
 def test_height_prior_drops_faces_below_any_object_of_the_class():

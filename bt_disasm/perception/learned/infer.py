@@ -56,6 +56,7 @@ class Instance:
     mask: np.ndarray  # (H, W) bool
     score: float
     box: tuple[int, int, int, int] | None = None  # x, y, w, h containing the mask (None: the whole image)
+    ambiguous: bool = False  # joined from two classes' regions of like size (absorb_continuations): seen in part
 
     def bounds(self) -> tuple[int, int, int, int]:
         if self.box is None:
@@ -252,7 +253,11 @@ def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np
     was taken in with the visible part of that one, so the region's median was the lifted cell's, and a corner
     of the lower cell inside it, labelled "plate", was picked as one (generated:134, three robots). The wide
     ring tells that face from a spill: a cell's mask that took in the edges of a plate on it is at the plate's
-    height only in the ring's first pixels."""
+    height only in the ring's first pixels.
+
+    Two such regions of like size (the larger under twice the smaller) are one face too, but which object it is
+    the image does not say: it takes the larger's class and is ``ambiguous``, a detection seen only in part (a
+    strip of a leaf cell at the image's border, more of it labelled "plate" than "leaf cell", generated:214)."""
     H, W = height.shape
     info = []
     owner = np.full((H, W), -1, np.int32)
@@ -281,10 +286,12 @@ def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np
             j = int(j)
             while j in absorbed:
                 j = absorbed[j]
-            if j == i or insts[j].class_index == insts[i].class_index or info[j]["area"] < 2 * info[i]["area"]:
+            if j == i or insts[j].class_index == insts[i].class_index or info[j]["area"] < info[i]["area"]:
                 continue
             if same_median and abs(info[j]["h"] - info[i]["h"]) > SAME_FACE_M:
                 continue
+            if info[j]["area"] < 2 * info[i]["area"] and not same_median:
+                continue  # like sizes: only a face that runs on level (the enclosure rule is for a patch in a face)
             n = int(np.count_nonzero((near == j) & level))
             if n >= need and n > best_n:
                 best, best_n = j, n
@@ -304,7 +311,9 @@ def absorb_continuations(insts: list[Instance], height: np.ndarray, occluder: np
             area = info[best]["area"] + info[i]["area"]
             bx, by, bw, bh = info[best]["box"]
             box = (min(x, bx), min(y, by), max(x + w, bx + bw) - min(x, bx), max(y + h, by + bh) - min(y, by))
-            insts[best] = Instance(J.class_index, J.mask | insts[i].mask, (J.score * info[best]["area"] + insts[i].score * info[i]["area"]) / area, box)
+            ambiguous = J.ambiguous or insts[i].ambiguous or info[best]["area"] < 2 * info[i]["area"]
+            insts[best] = Instance(J.class_index, J.mask | insts[i].mask, (J.score * info[best]["area"] + insts[i].score * info[i]["area"]) / area, box,
+                                   ambiguous)
             info[best]["area"] = area
             info[best]["box"] = box
             owner[insts[i].mask] = best
@@ -472,6 +481,8 @@ class LearnedPerception:
             return None
         if det is not None and det.top_z < self.min_top_z.get(cls, -np.inf):
             return None
+        if det is not None and inst.ambiguous:
+            det.partial = True  # two classes' regions of like size on one face: the object is not seen whole
         return det
 
     def detect(self, image: CameraImage) -> list[Detection]:
