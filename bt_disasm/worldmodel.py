@@ -116,6 +116,33 @@ class Track:
 LEVEL_M = 0.002
 
 
+# what lay under a lifted object is believed to reach this far below the object's top face (the thinnest object,
+# a 5 mm plate, less a millimetre of the detector's error), until a camera sees the place again
+SHADOW_BELOW_TOP_M = 0.004
+
+
+@dataclass(frozen=True)
+class Shadow:
+    """Where a lifted object lay. The camera saw only its top, so what is under it is unknown (a stack's next
+    cell, a cable under a plate) until a camera sees the place again: motion planning keeps out of it as out of
+    the object itself. Why: a robot that went straight on to a neighbouring stack passed through the space of a
+    tall stack whose top cell another robot had just lifted, and its wrist grazed the next cell (1.5 mm)."""
+
+    footprint: tuple[float, float, float, float, float]  # cx, cy, sx, sy, yaw of the lifted object
+    top_z: float  # what lies below reaches at most this high
+
+    @property
+    def point(self) -> np.ndarray:
+        return np.array([self.footprint[0], self.footprint[1], self.top_z])
+
+    def holds(self, d: Detection) -> bool:
+        """Is ``d`` something under the lifted object (its centre inside the footprint, its top no higher)?"""
+        cx, cy, sx, sy, yaw = self.footprint
+        dx, dy = d.grasp_point[0] - cx, d.grasp_point[1] - cy
+        c, s = math.cos(yaw), math.sin(yaw)
+        return abs(c * dx + s * dy) <= sx / 2 and abs(-s * dx + c * dy) <= sy / 2 and d.top_z <= self.top_z + LEVEL_M
+
+
 def _view_quality(v) -> int:
     """2: whole view, 1: partial (image border, beside a robot), 0: hidden in part by something above it."""
     return 0 if v.occluded else (1 if v.partial else 2)
@@ -153,6 +180,7 @@ class WorldModel:
         # where a detection can be an object (None: anywhere in the workspace box); Services sets it from the pack
         self.tray = tray
         self.refused = 0  # detections the tray gate refused (what a debugging session asks first)
+        self.shadows: dict[int, Shadow] = {}  # lifted track id -> where it lay, until a camera sees the place
 
     # ---------------------------------------------------------------- queries
     def active(self) -> list[Track]:
@@ -172,11 +200,17 @@ class WorldModel:
                 and footprint_overlap(o, track) > 0.02]
 
     # ---------------------------------------------------------------- updates
-    def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None, passing: bool = False) -> list[Track]:
+    def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None, passing: bool = False,
+               sees=None) -> list[Track]:
         """Fuse one camera's detections. ``tools``: tool-tip positions of all robots (proprioception) so
         objects being carried are not mistaken for new ones. ``view_check(track) -> bool`` says whether the
         camera should have seen a track (in view, not occluded); unseen ones accumulate misses. ``passing``:
-        the look is from a passing pose (not the robot's home, whose view is planned to take in the tray)."""
+        the look is from a passing pose (not the robot's home, whose view is planned to take in the tray).
+        ``sees(point) -> bool``: the camera sees that point, or what lies below it, unhidden (ends shadows)."""
+        # a shadow ends when the camera sees the place, or sees something under it (a look that found the next
+        # cell of a stack saw what the shadow stood for, even with an arm over the footprint's centre)
+        for k in [k for k, sh in self.shadows.items() if (sees is not None and sees(sh.point)) or any(sh.holds(d) for d in detections)]:
+            del self.shadows[k]
         touched: list[Track] = []
         seen_ids: set[int] = set()
         for d in detections:
@@ -280,6 +314,7 @@ class WorldModel:
     def set_state(self, track_id: int, state: TrackState, owner: str | None = None) -> None:
         tr = self.tracks[track_id]
         if state == TrackState.GRASPED:
+            self.shadows[tr.id] = Shadow(tr.footprint, tr.top_z - SHADOW_BELOW_TOP_M)
             # what it covered was seen only in part (a side face under it): that view says little about
             # where its top face is, so nobody picks it before a fresh look
             for o in self.active():

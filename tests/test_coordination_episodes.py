@@ -4,6 +4,8 @@ progress ends FAILURE with a stall report naming what each robot was doing."""
 
 from pathlib import Path
 
+import pytest
+
 from bt_disasm.executor import RunOptions, run_episode
 
 DEADLOCK_PACK = Path(__file__).parent / "data" / "wide_tray_deadlock.yaml"
@@ -56,10 +58,15 @@ def test_a_pack_of_side_by_side_cables_closer_than_the_cup_is_wide_completes():
     assert r["removed"] == r["total"] == r["in_correct_bin"] == 20 and r["collisions"] == 0
 
 
-def test_a_hand_written_pack_the_generator_would_not_make_completes():
-    """A long narrow tray turned -8 degrees, two rows of four stacks (tests/data/user_packs holds two more:
-    one big module with six cables, a square pack with two modules)."""
-    pack = Path(__file__).parent / "data" / "user_packs" / "long_narrow.yaml"
+@pytest.mark.parametrize("name, objects", [("long_narrow", 19), ("floor_plate_tall", 14)])
+def test_a_hand_written_pack_the_generator_would_not_make_completes(name, objects):
+    """long_narrow: a long narrow tray turned -8 degrees, two rows of four stacks. floor_plate_tall: a stack of
+    seven cells beside one of two, a plate on the tray floor; a robot that went straight on to the short stack
+    while another lifted the tall one's top cell grazed the next cell (1.5 mm), which no look had seen yet: the
+    lifted cell's shadow (worldmodel.Shadow) keeps plans out of its place until a camera sees it.
+    tests/data/user_packs holds three more: one big module with six cables, a square pack with two modules,
+    stacks turned 35-50 degrees."""
+    pack = Path(__file__).parent / "data" / "user_packs" / f"{name}.yaml"
     r = run_episode(RunOptions(cell="ur10_x2", pack=str(pack), perception="learned", seed=0, time_limit_s=300.0))
     assert r["stall"] is None
-    assert r["removed"] == r["total"] == r["in_correct_bin"] == 19 and r["collisions"] == 0
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == objects and r["collisions"] == 0

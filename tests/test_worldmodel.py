@@ -152,3 +152,26 @@ def test_a_smaller_track_of_another_class_level_with_an_object_seen_whole_is_a_p
     (corner2,) = m2.update([_piece("plate", 0.0197, 0.25, 0.043, 0.018, 0.03)], 1.0, tools=[])
     m2.update([_piece("leaf_cell", 0.0197, 0.183, -0.024, 0.178, 0.167, partial=True)], 2.0, tools=[])
     assert corner2.state == TrackState.DETECTED
+
+
+def test_a_lifted_object_leaves_a_shadow_until_a_camera_sees_the_place():
+    # a tall stack's top cell lifted: the camera saw only its top, so the next cell is unknown; motion planning
+    # keeps out of the place (planning.scene mirrors the shadow) until a look sees it
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (top,) = m.update([_piece("leaf_cell", 0.08, -0.18, 0.08, 0.1, 0.13)], 1.0, tools=[])
+    m.set_state(top.id, TrackState.CLAIMED, "r1")
+    assert not m.shadows
+    m.set_state(top.id, TrackState.GRASPED, "r1")
+    (sh,) = m.shadows.values()
+    assert sh.footprint == top.footprint and 0.07 < sh.top_z < 0.08
+    m.update([], 2.0, tools=[], sees=lambda point: False)  # hidden (the carried cell over it) or out of view
+    assert m.shadows
+    seen = []
+    m.update([], 3.0, tools=[], sees=lambda point: seen.append(point) or True)
+    assert not m.shadows and np.allclose(seen[0], [-0.18, 0.08, sh.top_z])
+    # a look that finds what lay under it ends the shadow too, whatever it sees at the footprint's centre
+    m.set_state(top.id, TrackState.GRASPED, "r1")
+    m.update([_piece("leaf_cell", 0.09, -0.18, 0.08, 0.1, 0.13)], 4.0, tools=[], sees=lambda point: False)  # higher: not under it
+    assert m.shadows
+    m.update([_piece("leaf_cell", 0.07, -0.17, 0.09, 0.1, 0.13)], 5.0, tools=[], sees=lambda point: False)
+    assert not m.shadows

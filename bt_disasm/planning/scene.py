@@ -20,7 +20,7 @@ import pybullet as p
 
 from bt_disasm.sim.kinematics import ArmKinematics, quat_from_matrix, rot_z
 from bt_disasm.sim.world import Box, create_static_boxes, load_arm
-from bt_disasm.worldmodel import Track, WorldModel
+from bt_disasm.worldmodel import Shadow, Track, WorldModel
 
 GROUP_STATIC, GROUP_ROBOT, GROUP_HELD, GROUP_GHOST = 1, 2, 4, 8
 CLEARANCE_M = 0.004  # what the arm and what it holds keep from the cell and the pack when they move
@@ -146,9 +146,12 @@ class PlanningScene:
             p.resetBasePositionAndOrientation(body, T[:3, 3].tolist(), quat_from_matrix(T[:3, :3]).tolist(), physicsClientId=self.client)
 
     def sync_tracks(self, model: WorldModel, exclude: set[int] = frozenset()) -> None:
-        """Mirror active tracks (minus ``exclude``) as boxes from their top face down to the tray floor."""
+        """Mirror active tracks (minus ``exclude``) as boxes from their top face down to the tray floor, and the
+        shadows of lifted ones (``WorldModel.shadows``: what lay under them is unknown) from theirs (keyed by
+        the negated track id)."""
         c = self.client
         want = {t.id: t for t in model.active() if t.id not in exclude}
+        want.update({-tid: sh for tid, sh in model.shadows.items()})
         for tid in list(self.track_bodies):
             if tid not in want or self._track_sig[tid] != self._sig(want[tid]):
                 p.removeBody(self.track_bodies.pop(tid), physicsClientId=c)
@@ -168,7 +171,7 @@ class PlanningScene:
             self._track_sig[tid] = self._sig(t)
 
     @staticmethod
-    def _sig(t: Track) -> tuple:
+    def _sig(t: Track | Shadow) -> tuple:
         return (round(t.top_z, 4), *(round(v, 4) for v in t.footprint))
 
     def attach(self, robot: str, track: Track, q_now) -> None:

@@ -55,3 +55,22 @@ def test_pruned_queries_match_body_queries(scene):
         p.removeBody(box, physicsClientId=scene.client)
         scene._bump()
     assert near_seen > 20 and dist_seen > 20  # the samples reach the cases where the exact query decides
+
+
+def test_the_shadow_of_a_lifted_object_is_an_obstacle_until_it_ends(scene):
+    from bt_disasm.perception.detection import Detection
+    from bt_disasm.worldmodel import TrackState, WorldModel
+
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    d = Detection("leaf_cell", 0.9, "r", (0.0, 0.0), (0, 0, 1, 1), np.array([0.0, 0.0, 0.08]), (0.0, 0.0, 0.1, 0.13, 0.0), 0.08, 200, False)
+    (t,) = m.update([d], 1.0, tools=[])
+    scene.sync_tracks(m)
+    assert set(scene.track_bodies) == {t.id}
+    m.set_state(t.id, TrackState.GRASPED, "ur10_1")
+    scene.sync_tracks(m)
+    assert set(scene.track_bodies) == {-t.id}  # the object is gone from the scene, its shadow stands in for it
+    lo, hi = p.getAABB(scene.track_bodies[-t.id], physicsClientId=scene.client)
+    assert lo[2] < 0.011 and 0.07 < hi[2] < 0.08
+    m.update([], 2.0, tools=[], sees=lambda point: True)
+    scene.sync_tracks(m)
+    assert not scene.track_bodies
