@@ -70,13 +70,14 @@ def apply_overrides(doc: TreeDocument, overrides: Mapping[str, str]) -> list[Dia
         bt = trees[target]
         params = [a for a in bt.attrib if a != "ID"]
         if port not in params:
+            elsewhere = [t for t, other in trees.items() if t != target and port in other.attrib and port != "ID"]
             hint = did_you_mean(port, params) or (
                 f"its parameters: {', '.join(params)}" if params else "it has no parameters"
             )
-            problems.append(Diagnostic.at(
-                doc.location(bt), f"{override.spelling}: tree '{target}' has no parameter '{port}'",
-                hint + f"; declare it in the tree's `_ports` to make it settable",
-            ))
+            hint += "; declare it in the tree's `_ports` to make it settable"
+            if elsewhere and not tree_id:  # the main tree was meant for one it uses
+                hint = f"tree '{elsewhere[0]}' declares it: --set {elsewhere[0]}.{port}={override.value} (or {hint})"
+            problems.append(Diagnostic.at(doc.location(bt), f"{override.spelling}: tree '{target}' has no parameter '{port}'", hint))
             continue
         bt.set(port, override.value)
         doc.overrides[(target, port)] = override

@@ -93,6 +93,10 @@ def test_set_overrides_tree_parameters(tmp_path, capsys):
            f"'seconds' of 'WaitSim': 'later' is not a valid float" in err
     assert f"{path}:3:3: error: --set Main.wh=x: tree 'Main' has no parameter 'wh' (hint: did you mean 'who'?" in err
     assert parse_assignments(["a=1", "T.b=x=y", "c="]) == {"a": "1", "T.b": "x=y", "c": ""}
+    # a parameter of a tree the main tree uses, set without its tree's name: the message names the tree
+    code, _, err = run_cli(capsys, "validate", "disassembly", "--set", "precedence=physical")
+    assert code == 2 and "tree 'Disassembly' has no parameter 'precedence' (hint: tree 'RobotWorker' declares it: " \
+        "--set RobotWorker.precedence=physical" in err
 
 
 def test_show_text_has_short_names_types_and_bindings(capsys):
