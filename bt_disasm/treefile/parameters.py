@@ -76,7 +76,13 @@ def apply_overrides(doc: TreeDocument, overrides: Mapping[str, str]) -> list[Dia
             )
             hint += "; declare it in the tree's `_ports` to make it settable"
             if elsewhere and not tree_id:  # the main tree was meant for one it uses
-                hint = f"tree '{elsewhere[0]}' declares it: --set {elsewhere[0]}.{port}={override.value} (or {hint})"
+                other = elsewhere[0]
+                calls = [e for t in trees.values() for e in t.iter() if e.get("ID") == other and e is not trees[other]]
+                if calls and all(port in e.attrib for e in calls):  # its callers all pass it: a --set of it does nothing
+                    hint = (f"tree '{other}' declares it, and every call of '{other}' passes it ('{calls[0].get(port)}' at "
+                            f"{doc.location(calls[0], port)}): change it there, or pass it a parameter of '{target}' (`_ports`)")
+                else:
+                    hint = f"tree '{other}' declares it: --set {other}.{port}={override.value} (or {hint})"
             problems.append(Diagnostic.at(doc.location(bt), f"{override.spelling}: tree '{target}' has no parameter '{port}'", hint))
             continue
         bt.set(port, override.value)

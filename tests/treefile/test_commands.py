@@ -94,9 +94,14 @@ def test_set_overrides_tree_parameters(tmp_path, capsys):
     assert f"{path}:3:3: error: --set Main.wh=x: tree 'Main' has no parameter 'wh' (hint: did you mean 'who'?" in err
     assert parse_assignments(["a=1", "T.b=x=y", "c="]) == {"a": "1", "T.b": "x=y", "c": ""}
     # a parameter of a tree the main tree uses, set without its tree's name: the message names the tree
-    code, _, err = run_cli(capsys, "validate", "disassembly", "--set", "precedence=physical")
-    assert code == 2 and "tree 'Disassembly' has no parameter 'precedence' (hint: tree 'RobotWorker' declares it: " \
-        "--set RobotWorker.precedence=physical" in err
+    code, _, err = run_cli(capsys, "validate", "disassembly", "--set", "straight_on=false")
+    assert code == 2 and "tree 'Disassembly' has no parameter 'straight_on' (hint: tree 'RobotWorker' declares it: " \
+        "--set RobotWorker.straight_on=false" in err
+    code, out, _ = run_cli(capsys, "validate", "disassembly", "--set", "RobotWorker.straight_on=false")
+    assert code == 0 and "ok (tree 'Disassembly'" in out  # the --set the hint gives works
+    # ... unless every call passes it itself: then the hint says where
+    code, _, err = run_cli(capsys, "validate", "disassembly", "--set", "precedence=class")
+    assert code == 2 and "tree 'RobotWorker' declares it, and every call of 'RobotWorker' passes it ('physical' at " in err
 
 
 def test_show_text_has_short_names_types_and_bindings(capsys):
