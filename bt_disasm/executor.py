@@ -22,6 +22,7 @@ from .config import CellConfig, PackConfig
 from .coordination import Coordinator
 from .coordination.bounds import critical_path_s, must_go_first
 from .monitor import SafetyMonitor
+from .perception.frames import FrameDetections
 from .perception.oracle import OraclePerception
 from .planning.motion import MotionOptions, MotionService
 from .planning.ompl_planner import PlannerOptions
@@ -143,9 +144,11 @@ class Episode:
             model=model,
             motion=motion,
             reservations=Reservations(model, {z.name: z for z in self.pack.zones}),
-            cameras={n: RGBDCamera(w, n, self.cell.camera) for n in self.robot_names},
+            # a frame nothing in view changed since is reused, and so are its detections; not when perception's
+            # time is charged to the robots (a real camera's new frame costs its detection again)
+            cameras={n: RGBDCamera(w, n, self.cell.camera, reuse_frames=not opts.charge_compute) for n in self.robot_names},
             grippers={n: VacuumGripper(w, n) for n in self.robot_names},
-            perception=perception,
+            perception=perception if opts.charge_compute else FrameDetections(perception),
             coordinator=coordinator,
         )
         motion.on_commit = coordinator.committed
