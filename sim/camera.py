@@ -111,7 +111,7 @@ class RGBDCamera:
                 return True
         return False
 
-    def _reusable(self, T: np.ndarray, state: dict[int, tuple]) -> bool:
+    def _reusable(self, T: np.ndarray, state: dict[tuple[int, int], tuple]) -> bool:
         last = self._last
         if last is None or not np.array_equal(last.T, T) or state.keys() != last.state.keys():
             return False
