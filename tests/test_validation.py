@@ -159,3 +159,22 @@ def test_run_refuses_unusable_names_before_the_run(argv, message, capsys):
     assert main(["run", "--perception", "oracle", "--no-rrd", "--quiet", *argv]) == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
+
+
+def test_input_and_tree_file_errors_cross_process_boundaries_whole():
+    """An episode that fails in a worker process (bench's pool, Ray) reaches the parent with every diagnostic:
+    these errors are built from their diagnostics, which ``pickle`` did not pass to them (the pool broke)."""
+    import pickle
+
+    from bt_disasm.executor import RunOptions, run_episode
+    from bt_disasm.treefile.diagnostics import Diagnostic, Location, TreeFileError
+
+    cell = Path(__file__).parent / "data" / "user_cells" / "turned_x2.yaml"
+    with pytest.raises(InputError) as info:
+        run_episode(RunOptions(cell=str(cell), pack="generated:210"))  # the turned cell's bin lies under this tray
+    again = pickle.loads(pickle.dumps(info.value))
+    assert type(again) is InputError and again.errors == info.value.errors and str(again) == str(info.value)
+    assert re.search(r"turned_x2\.yaml:\d+:\d+: error: the tray overlaps", str(again))
+    tree = TreeFileError([Diagnostic.at(Location("t.yaml", 3, 5), "no such node 'Sequnce'", "did you mean 'Sequence'?")])
+    again = pickle.loads(pickle.dumps(tree))
+    assert again.errors == tree.errors and str(again) == str(tree)

@@ -54,6 +54,9 @@ class TreeFileError(Exception):
         header = f"{count} error{'s' if count != 1 else ''} in tree file"
         super().__init__("\n".join([header, *(str(e) for e in self.errors)]))
 
+    def __reduce__(self):  # rebuilt from the diagnostics: an episode that fails in a worker process reaches the parent whole
+        return type(self), (self.errors,)
+
 
 def sorted_diagnostics(errors: Iterable[Diagnostic]) -> list[Diagnostic]:
     """Order diagnostics by position and drop exact duplicates (one mistake can be reached twice)."""

@@ -41,6 +41,9 @@ class InputError(ConfigError):
         self.errors: list[Diagnostic] = sorted_diagnostics(errors)
         super().__init__("\n".join(str(e) for e in self.errors))
 
+    def __reduce__(self):  # rebuilt from the diagnostics: an episode that fails in a worker process reaches the parent whole
+        return type(self), (self.errors,)
+
 
 def _diagnostics(problems: Iterable[geometry.Problem], sources: dict[str, Source | None], names: dict[str, str]) -> list[Diagnostic]:
     out = []
