@@ -63,10 +63,15 @@ class TrayGate:
         """A footprint centred at world (cx, cy) with its top at ``top_z`` can be an object."""
         if top_z > self.rim_z + self.rim_clear_m:
             return True  # on the rim or above it (the cover)
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        dx, dy = cx - self.origin_xy[0], cy - self.origin_xy[1]
-        px, py = c * dx + s * dy, -s * dx + c * dy
+        px, py = local_xy(self.origin_xy[0], self.origin_xy[1], self.yaw, cx, cy)
         return abs(px) <= self.half_inside[0] + self.margin_m and abs(py) <= self.half_inside[1] + self.margin_m
+
+
+def local_xy(cx: float, cy: float, yaw: float, x: float, y: float) -> tuple[float, float]:
+    """World (x, y) in the frame of a rectangle centred at (cx, cy) and turned by ``yaw``."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    dx, dy = x - cx, y - cy
+    return c * dx + s * dy, -s * dx + c * dy
 
 
 @dataclass
@@ -138,9 +143,8 @@ class Shadow:
     def holds(self, d: Detection) -> bool:
         """Is ``d`` something under the lifted object (its centre inside the footprint, its top no higher)?"""
         cx, cy, sx, sy, yaw = self.footprint
-        dx, dy = d.grasp_point[0] - cx, d.grasp_point[1] - cy
-        c, s = math.cos(yaw), math.sin(yaw)
-        return abs(c * dx + s * dy) <= sx / 2 and abs(-s * dx + c * dy) <= sy / 2 and d.top_z <= self.top_z + LEVEL_M
+        px, py = local_xy(cx, cy, yaw, d.grasp_point[0], d.grasp_point[1])
+        return abs(px) <= sx / 2 and abs(py) <= sy / 2 and d.top_z <= self.top_z + LEVEL_M
 
 
 def _view_quality(v) -> int:

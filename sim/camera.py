@@ -94,10 +94,9 @@ class RGBDCamera:
             out[(o.body, -1)] = pos + orn
         return out
 
-    def _boxes(self, body: int) -> list:
-        """World AABBs of every link of ``body`` (the base first)."""
-        c = self.world.client
-        return [p.getAABB(body, li, physicsClientId=c) for li in range(-1, p.getNumJoints(body, physicsClientId=c))]
+    def _aabb(self, key: tuple[int, int]) -> tuple:
+        """The world AABB of link ``key`` = (body, link) (-1: the base)."""
+        return p.getAABB(key[0], key[1], physicsClientId=self.world.client)
 
     def _in_view(self, T: np.ndarray, boxes: list) -> bool:
         """Can any of the boxes (world AABBs) show in a view from ``T``? False only when each box lies wholly
@@ -115,9 +114,7 @@ class RGBDCamera:
         last = self._last
         if last is None or not np.array_equal(last.T, T) or state.keys() != last.state.keys():
             return False
-        c = self.world.client
-        moved = [k for k, s in state.items() if last.state[k] != s]
-        return not any(self._in_view(T, [last.boxes[k], p.getAABB(k[0], k[1], physicsClientId=c)]) for k in moved)
+        return not any(self._in_view(T, [last.boxes[k], self._aabb(k)]) for k, s in state.items() if last.state[k] != s)
 
     def capture(self) -> CameraImage:
         T = self.pose()
@@ -134,8 +131,7 @@ class RGBDCamera:
                 return CameraImage(img.rgb, img.depth_m, img.seg_body, img.seg_link, img.K, img.T_world_cam, self.robot, self.world.time, img.frame)
             self.frames += 1
             image = self._render(T, self.frames)
-            c = self.world.client
-            self._last = _Frame(T, state, {k: p.getAABB(k[0], k[1], physicsClientId=c) for k in state}, image)
+            self._last = _Frame(T, state, {k: self._aabb(k) for k in state}, image)
             return image
         self.frames += 1
         return self._render(T, self.frames)

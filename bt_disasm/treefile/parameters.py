@@ -70,12 +70,13 @@ def apply_overrides(doc: TreeDocument, overrides: Mapping[str, str]) -> list[Dia
         bt = trees[target]
         params = [a for a in bt.attrib if a != "ID"]
         if port not in params:
-            elsewhere = [t for t, other in trees.items() if t != target and port in other.attrib and port != "ID"]
             hint = did_you_mean(port, params) or (
                 f"its parameters: {', '.join(params)}" if params else "it has no parameters"
             )
             hint += "; declare it in the tree's `_ports` to make it settable"
-            if elsewhere and not tree_id:  # the main tree was meant for one it uses
+            # no tree named: the main tree's parameter was meant for a tree it uses
+            elsewhere = [] if tree_id else [t for t, other in trees.items() if t != target and port in other.attrib and port != "ID"]
+            if elsewhere:
                 other = elsewhere[0]
                 calls = [e for t in trees.values() for e in t.iter() if e.get("ID") == other and e is not trees[other]]
                 if calls and all(port in e.attrib for e in calls):  # its callers all pass it: a --set of it does nothing

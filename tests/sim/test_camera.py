@@ -54,5 +54,6 @@ def test_the_view_test_finds_what_the_image_shows(world):
     img = cam.capture()
     T = cam.pose()
     for body in set(np.unique(img.seg_body).tolist()) - {-1}:
-        assert cam._in_view(T, cam._boxes(body)), body
+        links = range(-1, p.getNumJoints(body, physicsClientId=world.client))
+        assert cam._in_view(T, [cam._aabb((body, li)) for li in links]), body
     assert not cam._in_view(T, [((5.0, 5.0, 5.0), (5.1, 5.1, 5.1))])  # far away, outside the view
