@@ -13,12 +13,12 @@ from .perceive import Perceive
 from .plan_move import PlanMove
 from .rank_targets import AwaitLook, RankTargets, TargetKnown
 from .reserve_zone import ReserveZone
-from .utility import AwaitRelease, ClearOfPack, Holding, ReleaseReservations, WaitSim, WorkRemains, YieldRequested
+from .utility import AwaitRelease, ClearOfPack, Holding, ReleaseReservations, SeesAwaited, WaitSim, WorkRemains, YieldRequested
 from .vacuum_grasp import VacuumGrasp
 
 BEHAVIOURS = (
     Perceive, RankTargets, ReserveZone, PlanMove, VacuumGrasp, Drop, WaitSim, ReleaseReservations, WorkRemains, Holding, TargetKnown, AwaitLook, ClearOfPack,
-    YieldRequested, AwaitRelease, RobotDown, GraspSealFailed,
+    YieldRequested, AwaitRelease, RobotDown, GraspSealFailed, SeesAwaited,
 )
 
 

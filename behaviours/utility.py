@@ -114,6 +114,31 @@ class ClearOfPack(DisasmBehaviour):
         return py_trees.common.Status.FAILURE if over else py_trees.common.Status.SUCCESS
 
 
+class SeesAwaited(DisasmBehaviour):
+    """SUCCESS when this robot's last look, from where it stands, sees every place that awaits a look (where a
+    lifted object lay, tracks to be seen again: ``WorldModel.awaiting_look``), or there is none; FAILURE when it
+    has not looked yet or one lies out of its view or behind something.
+
+    Why: a robot whose work is only blocked by the others waits where it stands, looking every idle poll. Four
+    robots all waiting at poses that look at their bins saw nothing for 15 s while the cells under two lifted
+    ones waited to be seen (generated:101): the home view, which takes in the tray, is the one that turns
+    uncovered objects into work. A robot whose view does not cover them goes home to wait and look."""
+
+    BT_NODE_KIND = "Condition"
+
+    INPUT_PORTS = {"robot": ROBOT_PORT}
+    OUTPUT_PORTS = {}
+
+    def update(self) -> py_trees.common.Status:
+        view = self.sv.last_views.get(self.robot)
+        awaited = self.objects.awaiting_look()
+        if not awaited:
+            return py_trees.common.Status.SUCCESS
+        unseen = len(awaited) if view is None else sum(not view.sees(p) for p in awaited)
+        self.feedback_message = f"{unseen} of {len(awaited)} places awaiting a look out of view" if unseen else "sees what awaits a look"
+        return py_trees.common.Status.FAILURE if unseen else py_trees.common.Status.SUCCESS
+
+
 class YieldRequested(DisasmBehaviour):
     """SUCCESS when the coordinator has told this robot to get out of the others' way (a cycle of waits, or
     another robot blocked by this one at rest); then the tree parks it (PlanMove goal: park) and AwaitRelease

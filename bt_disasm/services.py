@@ -36,7 +36,8 @@ class Services:
     recorder: Any = None
     removals: RemovalLog = field(default_factory=RemovalLog)
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (time, level, text)
-    last_frames: dict[str, Any] = field(default_factory=dict)  # robot -> (image, detections)
+    last_frames: dict[str, Any] = field(default_factory=dict)  # robot -> (image, detections), until recorded
+    last_views: dict[str, Any] = field(default_factory=dict)  # robot -> its last look (perception.view.ImageView)
     faults: "FaultInjector | None" = None  # injected faults (None: a run without any)
 
     def __post_init__(self) -> None:

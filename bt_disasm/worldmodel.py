@@ -194,6 +194,15 @@ class WorldModel:
         """Tracks not yet removed (including those held by a gripper), but the provisional."""
         return [t for t in self.tracks.values() if t.state in (*ACTIVE, TrackState.GRASPED) and not t.provisional]
 
+    def awaiting_look(self) -> list[np.ndarray]:
+        """The places only a fresh look can turn into work: where a lifted object lay (its shadow: what is
+        under it?), and tracks nobody may pick before a camera sees them again (stale: what lay on them was
+        lifted; provisional: seen once in part from a passing pose; occluded: seen half hidden)."""
+        pts = [sh.point for sh in self.shadows.values()]
+        pts += [t.grasp_point for t in self.tracks.values()
+                if t.state == TrackState.DETECTED and (t.stale or t.provisional or t.occluded)]
+        return pts
+
     def covered(self, track: Track) -> bool:
         """Another active track lies on top of this one (screws on cables, cables on the module)."""
         return bool(self.covering(track))

@@ -175,3 +175,20 @@ def test_a_lifted_object_leaves_a_shadow_until_a_camera_sees_the_place():
     assert m.shadows
     m.update([_piece("leaf_cell", 0.07, -0.17, 0.09, 0.1, 0.13)], 5.0, tools=[], sees=lambda point: False)
     assert not m.shadows
+
+
+def test_what_awaits_a_look_is_every_shadow_and_every_track_to_be_seen_again():
+    # SeesAwaited lets a blocked robot wait where it stands only if its view covers these places
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    top, under = m.update([_det(0.05), _det(0.04)], 1.0, tools=[])
+    (beside,) = m.update([_det(0.04, cx=-0.2)], 1.0, tools=[])
+    assert m.awaiting_look() == []  # all seen whole: nothing to look at again
+    m.set_state(top.id, TrackState.GRASPED, "ur10_1")
+    awaited = m.awaiting_look()
+    # the lifted cell's place (its shadow, just under its top) and the cell under it, now stale
+    assert len(awaited) == 2
+    assert any(np.allclose(p[:2], top.grasp_point[:2]) and p[2] < top.top_z for p in awaited)
+    assert any(np.allclose(p, under.grasp_point) for p in awaited)
+    assert not any(np.allclose(p, beside.grasp_point) for p in awaited)
+    m.update([_det(0.04)], 2.0, tools=[], sees=lambda point: True)  # a fresh look sees the place and the cell
+    assert m.awaiting_look() == []

@@ -6,7 +6,8 @@
 # away first. If no target can be taken, give back any
 # claim (putting away anything still held), go home, and wait while work remains (another robot may
 # uncover more); stop when none is left. A robot with free hands whose known work is only blocked by the others
-# waits where it is instead of going home, unless that is over the pack (where it would block them in turn).
+# waits where it is instead of going home, unless that is over the pack (where it would block them in turn) or its view from
+# there misses a place that awaits a look (a lifted object's place, a track to be seen again): the home view takes in the tray.
 # Each cycle starts by asking the coordinator whether this robot must yield (its wait-for graph found a cycle
 # of waits, or another robot blocked by this one while it rests): then it parks out of the way until released.
 # Faults (--faults; docs/trees.md, "Faults and recovery"): a robot that goes down stops its work at once
@@ -139,6 +140,7 @@ trees:
                                                       child:
                                                         Holding: {name: holding_still, robot: "{robot}"}
                                                   - ClearOfPack: {name: not_over_the_pack, robot: "{robot}"}
+                                                  - SeesAwaited: {name: sees_what_awaits_a_look, robot: "{robot}"}
                                                   - TargetKnown: {name: work_in_sight, robot: "{robot}", precedence: "{precedence}", enabled: "{straight_on}", blocked_count: true}
                                             - PlanMove: {name: back_home, robot: "{robot}", goal: home}
                                   - WorkRemains: {name: work_remains, robot: "{robot}"}
