@@ -116,8 +116,8 @@ class ClearOfPack(DisasmBehaviour):
 
 class SeesAwaited(DisasmBehaviour):
     """SUCCESS when this robot's last look, from where it stands, sees every place that awaits a look (where a
-    lifted object lay, tracks to be seen again: ``WorldModel.awaiting_look``), or there is none; FAILURE when it
-    has not looked yet or one lies out of its view or behind something.
+    lifted object lay, tracks to be seen again: ``WorldModel.awaiting_look``), or there is none; FAILURE when one
+    lies out of its view or behind something, or it has not looked yet.
 
     Why: a robot whose work is only blocked by the others waits where it stands, looking every idle poll. Four
     robots all waiting at poses that look at their bins saw nothing for 15 s while the cells under two lifted
