@@ -14,7 +14,6 @@ from py_trees.ports import PortInformation
 
 from bt_disasm.planning import pick
 from bt_disasm.planning.errors import BlockedError, ConflictError, MotionError
-from bt_disasm.sim.kinematics import pose_matrix
 from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
@@ -51,7 +50,7 @@ class VacuumGrasp(DisasmBehaviour):
         T = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         self._above = T  # where the approach starts: the way back out if the cup finds nothing
         self._reason = None
-        goal = pose_matrix(self._track.grasp_point + np.array([0, 0, self.params.hover_m]), T[:3, :3])
+        goal = pick.grasp_pose(self._track, T, self.params.hover_m)  # straight down from the pregrasp
         self._start(lambda: sv.motion.cartesian(robot, [goal], self._ignore, "approach"), "approach")
 
     def terminate(self, new_status: py_trees.common.Status) -> None:
@@ -94,6 +93,11 @@ class VacuumGrasp(DisasmBehaviour):
                 self.sv.log("INFO", f"{self.robot}: skipping {label}: {e}")
             else:
                 self._error = str(e)
+            if label == "approach":
+                # no way down from the pregrasp, with no robot in the way: that says as much about the target as
+                # a failure to reach it from home, so it counts towards giving it up (without, a pregrasp that
+                # plans but whose descent grazes a wall was tried every few seconds until the watchdog)
+                self.coordinator.hold_off(self.robot, self._track.id, self.now, blocked=False, from_home=True)
 
     def update(self) -> py_trees.common.Status:
         if self._pending is not None and self._pending[1] == "approach" and self.asked_to_yield():

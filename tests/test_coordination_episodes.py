@@ -58,15 +58,18 @@ def test_a_pack_of_side_by_side_cables_closer_than_the_cup_is_wide_completes():
     assert r["removed"] == r["total"] == r["in_correct_bin"] == 20 and r["collisions"] == 0
 
 
-@pytest.mark.parametrize("name, objects", [("long_narrow", 19), ("floor_plate_tall", 14)])
-def test_a_hand_written_pack_the_generator_would_not_make_completes(name, objects):
+@pytest.mark.parametrize("name, objects, perception", [("long_narrow", 19, "learned"), ("floor_plate_tall", 14, "learned"), ("near_walls", 16, "oracle")])
+def test_a_hand_written_pack_the_generator_would_not_make_completes(name, objects, perception):
     """long_narrow: a long narrow tray turned -8 degrees, two rows of four stacks. floor_plate_tall: a stack of
     seven cells beside one of two, a plate on the tray floor; a robot that went straight on to the short stack
     while another lifted the tall one's top cell grazed the next cell (1.5 mm), which no look had seen yet: the
-    lifted cell's shadow (worldmodel.Shadow) keeps plans out of its place until a camera sees it.
+    lifted cell's shadow (worldmodel.Shadow) keeps plans out of its place until a camera sees it. near_walls: a
+    7 cm cell 5 mm from a tray wall, which no pick over its centre reaches (the wrist meets the wall): the pick
+    goes off centre, as far as the cup still seals on the face (planning.pick.pregrasp_points); with the oracle,
+    since learned perception reads its small square plate on a long cell as a cell.
     tests/data/user_packs holds three more: one big module with six cables, a square pack with two modules,
     stacks turned 35-50 degrees."""
     pack = Path(__file__).parent / "data" / "user_packs" / f"{name}.yaml"
-    r = run_episode(RunOptions(cell="ur10_x2", pack=str(pack), perception="learned", seed=0, time_limit_s=300.0))
+    r = run_episode(RunOptions(cell="ur10_x2", pack=str(pack), perception=perception, seed=0, time_limit_s=300.0))
     assert r["stall"] is None
     assert r["removed"] == r["total"] == r["in_correct_bin"] == objects and r["collisions"] == 0

@@ -61,8 +61,11 @@ def lift_pose(cell, pack, T: np.ndarray) -> np.ndarray:
 
 
 def grasp_pose(track, T_above: np.ndarray, hover_m: float) -> np.ndarray:
-    """The tool pose at the grasp: straight below ``T_above``, ``hover_m`` over the perceived top face."""
+    """The tool pose at the grasp, ``hover_m`` over the perceived top face: straight below ``T_above`` when
+    that is over one of ``pregrasp_points`` (the centre, or a point off it), else over the face's centre."""
     T = np.array(T_above, dtype=float)
+    if math.dist(T[:2, 3], track.grasp_point[:2]) > math.sqrt(2) * CUP_RADIUS + 1e-3:
+        T[:2, 3] = track.grasp_point[:2]
     T[2, 3] = track.grasp_point[2] + hover_m
     return T
 
@@ -75,6 +78,26 @@ def guard_height(track, unseen_margin_m: float) -> float:
 
 def pregrasp_point(cell, track) -> np.ndarray:
     return track.grasp_point + np.array([0.0, 0.0, cell.approach_height_m])
+
+
+CUP_EDGE_M = 0.003  # an off-centre grasp keeps the cup's rim this far inside the top face's edges
+
+
+def pregrasp_points(cell, track) -> list[np.ndarray]:
+    """Where a pick may go, best first: over the top face's centre, then over points shifted along the face's
+    axes (and diagonally) as far as the cup still seals wholly on the face, but no farther than the cup's
+    radius, so that the object's centre stays under the cup's face (it hangs level). Why: the arm comes down
+    beside the cup, and next to a tray wall a narrow cell's centre left no room for the wrist (a 7 cm cell 5 mm
+    from the wall: no collision-free IK over its centre; over a point 11 mm off it, the pick goes)."""
+    first = pregrasp_point(cell, track)
+    _, _, sx, sy, yaw = track.footprint
+    ax, ay = (min(CUP_RADIUS, max(0.0, e / 2 - CUP_RADIUS - CUP_EDGE_M)) for e in (sx, sy))
+    c, s = math.cos(yaw), math.sin(yaw)
+    out = [first]
+    for dx, dy in ((ax, 0), (-ax, 0), (0, ay), (0, -ay), (ax, ay), (-ax, ay), (ax, -ay), (-ax, -ay)):
+        if math.hypot(dx, dy) > 1e-3:
+            out.append(first + np.array([c * dx - s * dy, s * dx + c * dy, 0.0]))
+    return out
 
 
 def pick_corridor(motion, cell, pack, robot: str, track, q_pre, T_pre: np.ndarray, ignore: frozenset[int], hover_m: float):

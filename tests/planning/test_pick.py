@@ -1,9 +1,11 @@
 """Pick geometry that needs no simulator: what the cup passes over at a grasp."""
 
 import numpy as np
+import pytest
 
 from bt_disasm.config import BinConfig
-from bt_disasm.planning.pick import drop_spot, drop_spots, passed_over
+from bt_disasm.planning.pick import CUP_EDGE_M, drop_spot, drop_spots, grasp_pose, passed_over, pregrasp_points
+from bt_disasm.sim.urdf import CUP_RADIUS
 from bt_disasm.worldmodel import Track, WorldModel
 
 HOVER = 0.002
@@ -67,3 +69,36 @@ def test_the_next_drop_goes_where_fewest_lie_nearest_the_robot_on_a_tie():
     assert np.allclose(third, first)  # one each: nearest again
     only, several = drop_spot(LEAF_BIN, 0.30, 0.30, [tuple(first)] * 5, base)
     assert not several and np.allclose(only, LEAF_BIN.center)
+
+
+def test_picks_go_over_the_centre_first_then_off_it_as_far_as_the_cup_seals_on_the_face():
+    # a 7 cm x 26 cm cell turned 30 degrees: across it the cup can move 35 - 22 - 3 = 10 mm, along it no farther
+    # than its radius (the object's centre stays under the cup's face)
+    import math
+    from types import SimpleNamespace
+
+    cell = SimpleNamespace(approach_height_m=0.1)
+    yaw = math.radians(30)
+    t = Track(1, "leaf_cell", np.array([0.2, -0.1, 0.02]), (0.2, -0.1, 0.07, 0.26, yaw), 0.02, 1.0, 0.0, 0.0)
+    pts = pregrasp_points(cell, t)
+    assert np.allclose(pts[0], [0.2, -0.1, 0.12])
+    assert len(pts) == 9 and all(abs(p[2] - 0.12) < 1e-12 for p in pts)
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = [(c * (p[0] - 0.2) + s * (p[1] + 0.1), -s * (p[0] - 0.2) + c * (p[1] + 0.1)) for p in pts[1:]]
+    across = 0.035 - CUP_RADIUS - CUP_EDGE_M
+    assert max(abs(x) for x, _ in local) == pytest.approx(across)
+    assert max(abs(y) for _, y in local) == pytest.approx(CUP_RADIUS)
+    # every point keeps the cup's rim on the face
+    assert all(abs(x) + CUP_RADIUS <= 0.035 - CUP_EDGE_M + 1e-9 and abs(y) + CUP_RADIUS <= 0.13 for x, y in local)
+    # a screw's top is narrower than the cup: only its centre
+    screw = Track(2, "screw", np.array([0, 0, 0.06]), (0, 0, 0.009, 0.009, 0.0), 0.06, 1.0, 0.0, 0.0)
+    assert len(pregrasp_points(cell, screw)) == 1
+
+
+def test_the_grasp_goes_straight_down_from_a_pregrasp_off_centre_and_to_the_centre_from_elsewhere():
+    t = Track(1, "leaf_cell", np.array([0.2, -0.1, 0.02]), (0.2, -0.1, 0.07, 0.26, 0.0), 0.02, 1.0, 0.0, 0.0)
+    above = np.eye(4)
+    above[:3, 3] = [0.21, -0.1, 0.12]  # 10 mm off the centre
+    assert np.allclose(grasp_pose(t, above, HOVER)[:3, 3], [0.21, -0.1, 0.022])
+    above[:3, 3] = [0.5, 0.3, 0.4]  # not over the cell (a tree that grasps without a pregrasp)
+    assert np.allclose(grasp_pose(t, above, HOVER)[:3, 3], [0.2, -0.1, 0.022])
