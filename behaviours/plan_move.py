@@ -120,24 +120,7 @@ class PlanMove(DisasmBehaviour):
             self._corridor = corridor
             return True
 
-        # over the face's centre; only if no way goes there at all (not: other robots in the way), off it
-        centre, *shifted = pick.pregrasp_points(sv.cell, tr)
-        try:
-            return motion.ik_goal(robot, motion.tool_poses_down(robot, centre, tr.footprint[4]), q_ref, accept=corridor_clear)
-        except BlockedError:
-            raise
-        except MotionError as none_over_centre:
-            blocked: list[BlockedError] = []
-            for point in shifted:
-                try:
-                    return motion.ik_goal(robot, motion.tool_poses_down(robot, point, tr.footprint[4]), q_ref, accept=corridor_clear)
-                except BlockedError as e:
-                    blocked.append(e)
-                except MotionError:
-                    continue
-            if blocked:
-                raise min(blocked, key=lambda e: (len(e.blockers), sorted(e.blockers))) from none_over_centre
-            raise
+        return pick.pregrasp_goal(motion, sv.cell, robot, tr, q_ref, accept=corridor_clear)
 
     def _plan(self):
         sv, robot = self.sv, self.robot

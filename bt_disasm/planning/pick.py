@@ -14,7 +14,7 @@ import numpy as np
 from bt_disasm.sim.urdf import CUP_RADIUS
 from bt_disasm.worldmodel import footprint_overlap
 
-from .errors import ConflictError
+from .errors import BlockedError, ConflictError, MotionError
 from .parking import dist_to_polygon
 from .scene import HELD_DEPTH_M
 
@@ -98,6 +98,31 @@ def pregrasp_points(cell, track) -> list[np.ndarray]:
         if math.hypot(dx, dy) > 1e-3:
             out.append(first + np.array([c * dx - s * dy, s * dx + c * dy, 0.0]))
     return out
+
+
+def pregrasp_goal(motion, cell, robot: str, track, q_ref, accept) -> np.ndarray:
+    """The pregrasp configuration (``motion.ik_goal`` with ``accept`` vetoing candidates whose descent or lift
+    is not free) over the face's centre; only when no way goes there at all, over the points off it
+    (``pregrasp_points``). Other robots in the way of the centre are waited for (``BlockedError``), not gone
+    round; if only robots are in the way of the points off it too, the wait is on the fewest of them."""
+    centre, *shifted = pregrasp_points(cell, track)
+    yaw = track.footprint[4]
+    try:
+        return motion.ik_goal(robot, motion.tool_poses_down(robot, centre, yaw), q_ref, accept=accept)
+    except BlockedError:
+        raise
+    except MotionError as none_over_centre:
+        blocked: list[BlockedError] = []
+        for point in shifted:
+            try:
+                return motion.ik_goal(robot, motion.tool_poses_down(robot, point, yaw), q_ref, accept=accept)
+            except BlockedError as e:
+                blocked.append(e)
+            except MotionError:
+                continue
+        if blocked:
+            raise min(blocked, key=lambda e: (len(e.blockers), sorted(e.blockers))) from none_over_centre
+        raise
 
 
 def pick_corridor(motion, cell, pack, robot: str, track, q_pre, T_pre: np.ndarray, ignore: frozenset[int], hover_m: float):
