@@ -280,6 +280,23 @@ class Episode:
         for text in coordinator.update(now, at_rest, hands_free, removed):
             self.services.log("INFO", f"coordinator: {text}")
 
+    def _given_up(self) -> list[str]:
+        """The objects (ground truth behind the tracks, for the report) that every robot able to take them has
+        given up until something is removed: no robot found a way to reach them, again and again."""
+        from .faults.runtime import live_takers, object_at
+
+        sv = self.services
+        if not sv.coordinator.holdoffs.given_up:
+            return []
+        reach = self.cell.coordination.reach_fraction
+        out = []
+        for tr in sv.model.active():
+            if sv.coordinator.left_by_all(tr.id, live_takers(sv, tr, reach)):
+                name = object_at(sv.world, tr.grasp_point, tr.object_class)
+                if name is not None and name not in out:
+                    out.append(name)
+        return out
+
     def _tips(self, workers: dict) -> dict[str, str]:
         """Where each robot's tree stands: its deepest running node and what that node says, what it holds, and
         its last warning."""
@@ -356,7 +373,8 @@ class Episode:
         held = {g.held: n for n, g in sv.grippers.items() if g.held is not None}
         reasons = object_reasons(self.cell, self.pack, objects, removed={n: o.removed for n, o in w.objects.items()},
                                  held=held, end=end, downed=self.downed | self._robots_down(),
-                                 in_way_of_down=self.faults.left_to_down() + self.faults.dropped_outside if self.faults is not None else ())
+                                 in_way_of_down=self.faults.left_to_down() + self.faults.dropped_outside if self.faults is not None else (),
+                                 given_up=self._given_up())
         for o in objects:
             o["reason"] = reasons[o["name"]]
             o["held_by"] = held.get(o["name"])

@@ -147,3 +147,16 @@ def test_a_signal_stops_the_run_at_the_next_tick_with_a_report_and_a_closed_reco
     (entry,) = RrdReader(rrd).recordings()
     assert entry.application_id == "bt_disasm"
     assert any(ch.num_rows for ch in RrdReader(rrd).stream())  # the file reads back to its end
+
+
+def test_an_object_no_robot_can_pick_is_reported_given_up_not_left_silently():
+    # a 5 cm cell 1 mm from a tray wall: over its centre, the only place the cup fits, the wrist meets the wall;
+    # the robot gives it up after failing to reach it from home (give_up_tries), and the run ends with it in the tray
+    pack = Path(__file__).parent / "data" / "user_packs" / "cell_against_wall.yaml"
+    from bt_disasm.executor import run_episode
+
+    r = run_episode(RunOptions(cell="ur10_x1", pack=str(pack), perception="oracle", seed=0, time_limit_s=120.0))
+    reasons = {o["name"]: o["reason"] for o in r["objects"]}
+    assert reasons == {"Top": None, "Free": None, "Stuck": "given up"}
+    assert not r["complete"] and r["stall"] is None
+    assert end_message(r).endswith("2/3 objects in their right bin; not: 1 given up")
