@@ -281,21 +281,12 @@ class Episode:
             self.services.log("INFO", f"coordinator: {text}")
 
     def _given_up(self) -> list[str]:
-        """The objects (ground truth behind the tracks, for the report) that every robot able to take them has
-        given up until something is removed: no robot found a way to reach them, again and again."""
-        from .faults.runtime import live_takers, object_at
+        """The objects that every robot able to take them has given up until something is removed: no robot
+        found a way to reach them, again and again."""
+        from .faults.runtime import objects_left
 
         sv = self.services
-        if not sv.coordinator.holdoffs.given_up:
-            return []
-        reach = self.cell.coordination.reach_fraction
-        out = []
-        for tr in sv.model.active():
-            if sv.coordinator.left_by_all(tr.id, live_takers(sv, tr, reach)):
-                name = object_at(sv.world, tr.grasp_point, tr.object_class)
-                if name is not None and name not in out:
-                    out.append(name)
-        return out
+        return objects_left(sv, sv.coordinator.left_by_all) if sv.coordinator.holdoffs.given_up else []
 
     def _tips(self, workers: dict) -> dict[str, str]:
         """Where each robot's tree stands: its deepest running node and what that node says, what it holds, and

@@ -17,7 +17,7 @@ Recovery is not here: the trees do it (docs/trees.md, "Faults and recovery").
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
@@ -108,15 +108,7 @@ class FaultRuntime:
     def left_to_down(self) -> list[str]:
         """The objects the robots still up have left because only downed robots stand in their way (ground
         truth behind the tracks, for the report)."""
-        sv = self.sv
-        reach = sv.cell.coordination.reach_fraction
-        out = []
-        for tr in sv.model.active():
-            if sv.coordinator.left_to_down(tr.id, live_takers(sv, tr, reach)):
-                name = object_at(sv.world, tr.grasp_point, tr.object_class)
-                if name is not None and name not in out:
-                    out.append(name)
-        return out
+        return objects_left(self.sv, self.sv.coordinator.left_to_down)
 
     # ------------------------------------------------------------------ every tick
     def before_tick(self) -> None:
@@ -361,6 +353,19 @@ def only_down_can_take(cell: CellConfig, pack: PackConfig, down: set[str], fract
         takers = [r for r in reach[o.name] if cell.has_bin(r, o.object_class)]
         if takers and all(r in down for r in takers):
             out.append(o.name)
+    return out
+
+
+def objects_left(sv: Services, left: Callable[[int, list[str]], bool]) -> list[str]:
+    """The objects (ground truth behind the active tracks, for the report) whose track ``left(track id, the live
+    robots that could take it)`` says nobody will take."""
+    reach = sv.cell.coordination.reach_fraction
+    out = []
+    for tr in sv.model.active():
+        if left(tr.id, live_takers(sv, tr, reach)):
+            name = object_at(sv.world, tr.grasp_point, tr.object_class)
+            if name is not None and name not in out:
+                out.append(name)
     return out
 
 
