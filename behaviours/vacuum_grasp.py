@@ -14,6 +14,7 @@ from py_trees.ports import PortInformation
 
 from bt_disasm.planning import pick
 from bt_disasm.planning.errors import BlockedError, ConflictError, MotionError
+from bt_disasm.sim.urdf import CUP_RADIUS
 from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
@@ -166,8 +167,10 @@ class VacuumGrasp(DisasmBehaviour):
             # collision with the perceived target
             self._reason = "no contact at the suction cup"
             # the cup was where the track says the top face is and felt nothing: that track is wrong (a
-            # stale or misplaced detection); if the object is there, the next look makes a fresh track
-            self.objects.set_state(self._track.id, TrackState.LOST)
+            # stale or misplaced detection, or a phantom); a look that finds the object elsewhere makes a fresh
+            # track, one that sees the same thing there again is refused. Within half the cup's radius of its
+            # centre, a top face level with the cup would have touched it
+            self.objects.felt_nothing(self._track.id, CUP_RADIUS / 2)
             self.objects_written()
             self._phase = "retreat"
             self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")

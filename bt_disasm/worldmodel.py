@@ -183,7 +183,10 @@ class WorldModel:
         self.confirm_new = False
         # where a detection can be an object (None: anywhere in the workspace box); Services sets it from the pack
         self.tray = tray
-        self.refused = 0  # detections the tray gate refused (what a debugging session asks first)
+        self.refused = 0  # detections refused: by the tray gate, or where a cup felt nothing (what a debugging session asks first)
+        # where a cup came down on a track's top face and felt nothing: (point on that face, radius of what the cup
+        # covered for certain). A new detection there, level with it, is the same mistake
+        self.felt_empty: list[tuple[np.ndarray, float]] = []
         self.shadows: dict[int, Shadow] = {}  # lifted track id -> where it lay, until a camera sees the place
 
     # ---------------------------------------------------------------- queries
@@ -236,6 +239,9 @@ class WorldModel:
             if any(np.linalg.norm(g - tp) < 0.12 for tp in tools):
                 continue  # at a gripper: being picked or carried
             tr = self._associate(d)
+            if tr is None and not self.missing and self._felt_empty(d):
+                self.refused += 1
+                continue  # a cup came down there and felt nothing (unless an object fell off a gripper since)
             if tr is None:
                 tr = Track(
                     id=self._next,
@@ -323,6 +329,19 @@ class WorldModel:
             if ov > 0.3 and ov > best_score:
                 best, best_score = tr, ov
         return best
+
+    def felt_nothing(self, track_id: int, radius_m: float) -> None:
+        """A cup came down where the track says its top face is and felt nothing: the track is wrong and is lost.
+        A detection there again (its centre within ``radius_m``, its top level with it) is the same mistake and
+        is refused; an object there would have touched the cup's face. Why: on generated:139 learned perception
+        kept seeing a patch where nothing was; each look made a fresh track of it and the two robots came down on
+        it every 3 s after the last object was out, until the watchdog."""
+        tr = self.tracks[track_id]
+        self.felt_empty.append((np.array([tr.grasp_point[0], tr.grasp_point[1], tr.top_z]), radius_m))
+        self.set_state(track_id, TrackState.LOST)
+
+    def _felt_empty(self, d: Detection) -> bool:
+        return any(math.dist(d.grasp_point[:2], p[:2]) <= r and abs(d.top_z - p[2]) <= LEVEL_M for p, r in self.felt_empty)
 
     def set_state(self, track_id: int, state: TrackState, owner: str | None = None) -> None:
         tr = self.tracks[track_id]

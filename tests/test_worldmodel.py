@@ -192,3 +192,16 @@ def test_what_awaits_a_look_is_every_shadow_and_every_track_to_be_seen_again():
     assert not any(np.allclose(p, beside.grasp_point) for p in awaited)
     m.update([_det(0.04)], 2.0, tools=[], sees=lambda point: True)  # a fresh look sees the place and the cell
     assert m.awaiting_look() == []
+
+
+def test_where_a_cup_felt_nothing_the_same_detection_is_refused_but_not_one_beside_or_below_it():
+    # generated:139: learned perception kept seeing a patch where nothing was; every look made a fresh track and
+    # the robots came down on it every 3 s until the watchdog
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (phantom,) = m.update([_det(0.04)], 1.0, tools=[])
+    m.felt_nothing(phantom.id, 0.011)
+    assert phantom.state == TrackState.LOST
+    assert m.update([_det(0.0405, cx=0.205)], 2.0, tools=[]) == [] and m.refused == 1  # the same thing again
+    (below,) = m.update([_det(0.03)], 3.0, tools=[])  # a cell's top 1 cm lower: what the track misjudged
+    (beside,) = m.update([_det(0.04, cx=0.23)], 3.0, tools=[])  # 3 cm off: the cup's face did not cover it
+    assert below.state == beside.state == TrackState.DETECTED
