@@ -56,7 +56,9 @@ def test_wheel_from_sdist_installs_and_runs_from_any_folder(tmp_path):
 
     venv = tmp_path / "venv"
     _run([sys.executable, "-m", "venv", str(venv)], cwd=tmp_path)
-    pip = [str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]
+    # --no-compile: pip's byte-compiling of every installed module (torch's thousands) was over half of this test;
+    # Python compiles what it imports anyway
+    pip = [str(venv / "bin" / "python"), "-m", "pip", "install", "--quiet", "--no-compile", "--disable-pip-version-check"]
     _run([*pip, TORCH], cwd=tmp_path, timeout=900)
     _run([*pip, str(wheel)], cwd=tmp_path, timeout=900)
 
