@@ -29,15 +29,15 @@ class Perceive(DisasmBehaviour):
 
         def missed(track) -> bool:
             # the camera looks where the track is and sees a surface well below its top: it is gone
-            px = view.pixel(track.grasp_point)
-            if px is None:
-                return False
-            if track.occluded:
-                return True  # only ever seen half hidden, and not found again with a clear view: a phantom
-            u, v, z = px
-            return bool(image.depth_m[v, u] > z + MISSED_BELOW_M)
+            if track.occluded:  # only ever seen half hidden, and not found again with a clear view: a phantom
+                return view.pixel(track.grasp_point) is not None
+            return view.sees_below(track.grasp_point, MISSED_BELOW_M)
 
-        touched = self.objects.update(detections, sv.world.time, tools, missed, passing=not sv.motion.at_home(robot), sees=view.sees)
+        def seen_empty(point) -> bool:
+            return view.sees_below(point, MISSED_BELOW_M)
+
+        touched = self.objects.update(detections, sv.world.time, tools, missed, passing=not sv.motion.at_home(robot), sees=view.sees,
+                                      seen_empty=seen_empty)
         self.objects_written()
         sv.last_frames[robot] = (image, detections)
         sv.last_views[robot] = view

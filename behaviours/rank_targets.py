@@ -13,6 +13,7 @@ from py_trees.ports import PortInformation
 
 from bt_disasm.config import UR10_REACH_M
 from bt_disasm.coordination.allocation import RobotSite, policy_named, rank_candidates
+from bt_disasm.worldmodel import TrackState
 
 from .base import ROBOT_PORT, DisasmBehaviour
 
@@ -36,6 +37,7 @@ class RankTargets(DisasmBehaviour):
         ),
     }
     OUTPUT_PORTS = {"target": PortInformation(data_type=int, required=True, description="chosen track id")}
+    OBJECTS_ACCESS = "write"  # gives back a claim its robot left behind (update)
 
     def _port_or_param(self, port: str, param: str) -> float:
         v = self.get_input(port)
@@ -65,6 +67,12 @@ class RankTargets(DisasmBehaviour):
         return [c.track for c in ranked]
 
     def update(self) -> py_trees.common.Status:
+        sv, robot = self.sv, self.robot
+        if sv.grippers[robot].held is None and any(t.owner == robot and t.state == TrackState.CLAIMED for t in self.objects.active()):
+            # choosing again with free hands: the attempt that claimed it ended without it (a tree with no
+            # recovery branch, ReleaseReservations, left its claim behind, and nobody could take the target)
+            sv.give_back(robot, self.now, zones=False)
+            self.objects_written()
         cands = self.candidates()
         if not cands:
             self.feedback_message = "no reachable candidate"
@@ -83,6 +91,7 @@ class TargetKnown(RankTargets):
     it stands (it has just failed to reach a target from there)."""
 
     BT_NODE_KIND = "Condition"
+    OBJECTS_ACCESS = "read"
 
     INPUT_PORTS = {
         **RankTargets.INPUT_PORTS,

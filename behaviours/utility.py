@@ -40,13 +40,8 @@ class ReleaseReservations(DisasmBehaviour):
     OBJECTS_ACCESS = "write"
 
     def update(self) -> py_trees.common.Status:
-        sv = self.sv
-        sv.reservations.release_claims(self.robot, self.now)
+        self.sv.give_back(self.robot, self.now)
         self.objects_written()
-        sv.motion.scene.release(self.robot)  # and any pick corridor
-        if sv.grippers[self.robot].held is None:
-            sv.reservations.release_zones(self.robot, self.now)
-            sv.removals.aborted(self.robot)
         return py_trees.common.Status.SUCCESS
 
 

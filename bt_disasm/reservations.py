@@ -28,6 +28,8 @@ class Reservations:
         tr = self.model.tracks.get(track_id)
         if tr is None or tr.state != TrackState.DETECTED:
             return tr is not None and tr.owner == robot and tr.state == TrackState.CLAIMED
+        if self.model.claimed_with(tr, robot):
+            return False  # perhaps the object another robot has claimed (WorldModel._link_pieces)
         self.model.set_state(track_id, TrackState.CLAIMED, robot)
         self.events.append((t, f"{robot} claims {tr.label}"))
         return True

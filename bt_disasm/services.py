@@ -51,3 +51,13 @@ class Services:
 
     def log(self, level: str, text: str) -> None:
         self.events.append((self.world.time, level, text))
+
+    def give_back(self, robot: str, t: float, zones: bool = True) -> None:
+        """``robot`` gives back what it claimed for an attempt that ended: its claims on objects it does not
+        hold, its pick corridor, and, with free hands, the attempt's removal record and (``zones``) its zones."""
+        self.reservations.release_claims(robot, t)
+        self.motion.scene.release(robot)
+        if self.grippers[robot].held is None:
+            if zones:
+                self.reservations.release_zones(robot, t)
+            self.removals.aborted(robot)

@@ -74,6 +74,13 @@ def local_xy(cx: float, cy: float, yaw: float, x: float, y: float) -> tuple[floa
     return c * dx + s * dy, -s * dx + c * dy
 
 
+def inside_footprint(footprint: tuple, x: float, y: float) -> bool:
+    """Does world (x, y) lie in a footprint (cx, cy, sx, sy, yaw)?"""
+    cx, cy, sx, sy, yaw = footprint
+    px, py = local_xy(cx, cy, yaw, x, y)
+    return abs(px) <= sx / 2 and abs(py) <= sy / 2
+
+
 @dataclass
 class Track:
     id: int
@@ -98,6 +105,12 @@ class Track:
     # filled by the gripper when it takes the object (the simulator's name, for the report only)
     object_name: str | None = None
     grasp_tool_yaw: float | None = None  # tool yaw when it was picked: how the object hangs from the cup
+    # how tall it is, as far as the model knows when it is lifted: its top above what it lay on (the highest
+    # track under it, else the tray's floor). Where it goes on a pile in a bin (planning.pick.drop_spot)
+    height_m: float | None = None
+    # tracks that may be this same object seen in part by other views (WorldModel._link_pieces): never claimed
+    # by two robots at once
+    maybe_same: set[int] = field(default_factory=set)
 
     @property
     def long_axis_yaw(self) -> float:
@@ -109,11 +122,16 @@ class Track:
         return f"{self.object_class}#{self.id}"
 
     def corners(self) -> np.ndarray:
-        cx, cy, sx, sy, yaw = self.footprint
-        c, s = math.cos(yaw), math.sin(yaw)
-        R = np.array([[c, -s], [s, c]])
-        half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
-        return half @ R.T + np.array([cx, cy])
+        return footprint_corners(self.footprint)
+
+
+def footprint_corners(footprint: tuple) -> np.ndarray:
+    """The four corners (world x, y) of a footprint (cx, cy, sx, sy, yaw)."""
+    cx, cy, sx, sy, yaw = footprint
+    c, s = math.cos(yaw), math.sin(yaw)
+    R = np.array([[c, -s], [s, c]])
+    half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
+    return half @ R.T + np.array([cx, cy])
 
 
 # two top faces this close in height are one surface: well under the thinnest object (a 5 mm plate lies 5.5 mm
@@ -142,9 +160,33 @@ class Shadow:
 
     def holds(self, d: Detection) -> bool:
         """Is ``d`` something under the lifted object (its centre inside the footprint, its top no higher)?"""
-        cx, cy, sx, sy, yaw = self.footprint
-        px, py = local_xy(cx, cy, yaw, d.grasp_point[0], d.grasp_point[1])
-        return abs(px) <= sx / 2 and abs(py) <= sy / 2 and d.top_z <= self.top_z + LEVEL_M
+        return inside_footprint(self.footprint, d.grasp_point[0], d.grasp_point[1]) and d.top_z <= self.top_z + LEVEL_M
+
+
+# a detection this close in height to a track of its class may be the same top face seen again (the detector's
+# error on a partly seen face's height stays well under it)
+ASSOCIATE_LEVEL_M = 0.006
+GAP_SAMPLES = 16  # points along the line between two pieces' centres that a look tests for empty space
+
+
+def _gap_seen(a: Track, b: Track, seen_empty) -> bool:
+    """Does the look see empty space (a surface well below the pieces' level) between two pieces' footprints?"""
+    z = (a.top_z + b.top_z) / 2
+    for f in np.linspace(0.0, 1.0, GAP_SAMPLES + 2)[1:-1]:
+        x, y = (1 - f) * a.footprint[0] + f * b.footprint[0], (1 - f) * a.footprint[1] + f * b.footprint[1]
+        if not (inside_footprint(a.footprint, x, y) or inside_footprint(b.footprint, x, y)) and seen_empty(np.array([x, y, z])):
+            return True
+    return False
+
+
+def footprint_union(a: tuple, b: tuple) -> tuple:
+    """The smallest footprint turned as ``a`` (cx, cy, sx, sy, yaw) that holds both ``a`` and ``b``."""
+    cx, cy, sx, sy, yaw = a
+    pts = [local_xy(cx, cy, yaw, x, y) for x, y in footprint_corners(b).tolist()] + [(sx / 2, sy / 2), (-sx / 2, -sy / 2)]
+    (x0, x1), (y0, y1) = ((min(v), max(v)) for v in zip(*pts))
+    c, s = math.cos(yaw), math.sin(yaw)
+    mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+    return (cx + c * mx - s * my, cy + s * mx + c * my, x1 - x0, y1 - y0, yaw)
 
 
 def _view_quality(v) -> int:
@@ -166,7 +208,7 @@ def footprint_overlap(a: Track, b: Track) -> float:
 class WorldModel:
     """Object tracks; association by class and footprint overlap, never by simulator identity."""
 
-    def __init__(self, workspace_min, workspace_max, tray: TrayGate | None = None):
+    def __init__(self, workspace_min, workspace_max, tray: TrayGate | None = None, floor_z: float | None = None):
         self.tracks: dict[int, Track] = {}
         self._next = 1
         self.ws_min = np.asarray(workspace_min, dtype=float)
@@ -188,6 +230,7 @@ class WorldModel:
         # covered for certain). A new detection there, level with it, is the same mistake
         self.felt_empty: list[tuple[np.ndarray, float]] = []
         self.shadows: dict[int, Shadow] = {}  # lifted track id -> where it lay, until a camera sees the place
+        self.floor_z = float(self.ws_min[2]) if floor_z is None else floor_z  # what lies lowest lies on this
 
     # ---------------------------------------------------------------- queries
     def active(self) -> list[Track]:
@@ -217,12 +260,14 @@ class WorldModel:
 
     # ---------------------------------------------------------------- updates
     def update(self, detections: list[Detection], t: float, tools: list[np.ndarray], view_check=None, passing: bool = False,
-               sees=None) -> list[Track]:
+               sees=None, seen_empty=None) -> list[Track]:
         """Fuse one camera's detections. ``tools``: tool-tip positions of all robots (proprioception) so
         objects being carried are not mistaken for new ones. ``view_check(track) -> bool`` says whether the
         camera should have seen a track (in view, not occluded); unseen ones accumulate misses. ``passing``:
         the look is from a passing pose (not the robot's home, whose view is planned to take in the tray).
-        ``sees(point) -> bool``: the camera sees that point, or what lies below it, unhidden (ends shadows)."""
+        ``sees(point) -> bool``: the camera sees that point, or what lies below it, unhidden (ends shadows).
+        ``seen_empty(point) -> bool``: the camera looks through that point at a surface well beyond it (tells two
+        objects seen in part from one seen in part twice)."""
         # a shadow ends when the camera sees the place, or sees something under it (a look that found the next
         # cell of a stack saw what the shadow stood for, even with an arm over the footprint's centre)
         for k in [k for k, sh in self.shadows.items() if (sees is not None and sees(sh.point)) or any(sh.holds(d) for d in detections)]:
@@ -264,6 +309,8 @@ class WorldModel:
                 )
                 self.tracks[tr.id] = tr
                 self._next += 1
+                if d.partial:
+                    self._link_pieces(tr, seen_empty)
                 if self.missing:
                     self._found_again(tr)
             else:
@@ -277,6 +324,16 @@ class WorldModel:
                     tr.top_z = (1 - w) * tr.top_z + w * d.top_z
                     tr.footprint = d.footprint if n == 0 else tr.footprint
                     tr.partial, tr.occluded = d.partial, d.occluded
+                elif tr.state == TrackState.CLAIMED and quality > mine:
+                    # claimed, its grasp point stays where the claimant is going; what it covers is what a
+                    # better view shows (the planner carries it with that size)
+                    tr.footprint, tr.partial, tr.occluded = d.footprint, d.partial, d.occluded
+                if quality == mine == 1 and tr.state in ACTIVE:
+                    # two views cut at their borders: each shows part of it, so it is at least as big as both.
+                    # Why: five robots round the pack each saw part of the cover; the first view (50 cm of its
+                    # 66) was claimed at once, the planner carried a cover 16 cm short, and an arm came down on
+                    # the real one
+                    tr.footprint = footprint_union(tr.footprint, d.footprint)
                 tr.observations += 1
                 tr.last_seen = t
                 tr.stale = False
@@ -312,6 +369,24 @@ class WorldModel:
                         and o.footprint[2] * o.footprint[3] < area and footprint_overlap(o, tr) >= 0.5):
                     o.state = TrackState.LOST
 
+    def _link_pieces(self, tr: Track, seen_empty) -> None:
+        """A new track seen only in part and an older one seen only in part, of one class and level, may be one
+        object seen twice, each view cut at its image's border or by an arm. Why: two robots side by side, each
+        seeing a strip of the cover from home, made two tracks of it 13 cm apart; each robot claimed one and
+        both lifted the cover. Unless this look sees empty space between them, the two are linked
+        (``maybe_same``): no robot claims one while another has claimed the other, and when one is lifted the
+        other waits for a fresh look (one that finds it gone, or finds it). Not merged: if they are two objects
+        after all, a merged track would put the cup on the gap between them; a link costs a little waiting."""
+        for o in self.active():
+            if (o.id != tr.id and o.object_class == tr.object_class and o.partial and abs(o.top_z - tr.top_z) <= ASSOCIATE_LEVEL_M
+                    and not (seen_empty is not None and _gap_seen(tr, o, seen_empty))):
+                tr.maybe_same.add(o.id)
+                o.maybe_same.add(tr.id)
+
+    def claimed_with(self, tr: Track, robot: str) -> bool:
+        """Another robot has claimed a track that may be ``tr``'s object (``maybe_same``)."""
+        return any(self.tracks[i].state == TrackState.CLAIMED and self.tracks[i].owner != robot for i in tr.maybe_same)
+
     def _found_again(self, tr: Track, radius_m: float = 0.15) -> None:
         """A new track of a missing object's class near where it fell: that object is found again."""
         near = [(float(np.linalg.norm(xy - tr.grasp_point[:2])), k) for k, (cls, xy) in self.missing.items() if cls == tr.object_class]
@@ -323,7 +398,7 @@ class WorldModel:
         best, best_score = None, 0.0
         probe = Track(0, d.object_class, d.grasp_point, d.footprint, d.top_z, 0, 0, 0)
         for tr in self.active():
-            if tr.object_class != d.object_class or abs(tr.top_z - d.top_z) > 0.006:
+            if tr.object_class != d.object_class or abs(tr.top_z - d.top_z) > ASSOCIATE_LEVEL_M:
                 continue
             ov = footprint_overlap(tr, probe)
             if ov > 0.3 and ov > best_score:
@@ -347,11 +422,16 @@ class WorldModel:
         tr = self.tracks[track_id]
         if state == TrackState.GRASPED:
             self.shadows[tr.id] = Shadow(tr.footprint, tr.top_z - SHADOW_BELOW_TOP_M)
+            for i in tr.maybe_same:  # perhaps lifted with it: look before taking it
+                self.tracks[i].stale = True
             # what it covered was seen only in part (a side face under it): that view says little about
             # where its top face is, so nobody picks it before a fresh look
+            support = self.floor_z
             for o in self.active():
                 if o.id != tr.id and o.top_z < tr.top_z - 0.002 and footprint_overlap(o, tr) > 0.02:
                     o.stale = True
+                    support = max(support, o.top_z)
+            tr.height_m = tr.top_z - support
         tr.state = state
         tr.owner = owner
         self.version += 1

@@ -58,7 +58,8 @@ def test_a_pack_of_side_by_side_cables_closer_than_the_cup_is_wide_completes():
     assert r["removed"] == r["total"] == r["in_correct_bin"] == 20 and r["collisions"] == 0
 
 
-@pytest.mark.parametrize("name, objects, perception", [("long_narrow", 19, "learned"), ("floor_plate_tall", 14, "learned"), ("near_walls", 16, "oracle")])
+@pytest.mark.parametrize("name, objects, perception", [("long_narrow", 19, "learned"), ("floor_plate_tall", 14, "learned"), ("near_walls", 16, "oracle"),
+                                                        ("cylinder_grid", 28, "oracle")])
 def test_a_hand_written_pack_the_generator_would_not_make_completes(name, objects, perception):
     """long_narrow: a long narrow tray turned -8 degrees, two rows of four stacks. floor_plate_tall: a stack of
     seven cells beside one of two, a plate on the tray floor; a robot that went straight on to the short stack
@@ -66,10 +67,51 @@ def test_a_hand_written_pack_the_generator_would_not_make_completes(name, object
     lifted cell's shadow (worldmodel.Shadow) keeps plans out of its place until a camera sees it. near_walls: a
     7 cm cell 5 mm from a tray wall, which no pick over its centre reaches (the wrist meets the wall): the pick
     goes off centre, as far as the cup still seals on the face (planning.pick.pregrasp_points); with the oracle,
-    since learned perception reads its small square plate on a long cell as a cell.
+    since learned perception reads its small square plate on a long cell as a cell. cylinder_grid: 24 cylindrical
+    cells standing 65 mm tall; on four drop spots a bin piled them over its walls (planning.pick.drop_spot spreads
+    them over a finer grid); with the oracle, since learned perception never saw a cylinder cell.
     tests/data/user_packs holds three more: one big module with six cables, a square pack with two modules,
     stacks turned 35-50 degrees."""
     pack = Path(__file__).parent / "data" / "user_packs" / f"{name}.yaml"
     r = run_episode(RunOptions(cell="ur10_x2", pack=str(pack), perception=perception, seed=0, time_limit_s=300.0))
     assert r["stall"] is None
     assert r["removed"] == r["total"] == r["in_correct_bin"] == objects and r["collisions"] == 0
+
+
+def test_one_cover_seen_in_two_strips_by_two_robots_is_lifted_by_one(tmp_path):
+    # the side-by-side cell with the shipped home posture, as a user copies it: each camera sees a strip of the
+    # cover, 13 cm from the other's; each robot claimed its strip and both lifted the cover (protective stops)
+    import re
+
+    cell = tmp_path / "copied.yaml"
+    text = (Path(__file__).parent / "data" / "user_cells" / "side_by_side_x2.yaml").read_text()
+    cell.write_text(re.sub(r"home_q: \[[0-9.]+,", "home_q: [2.4593,", text))
+    r = run_episode(RunOptions(cell=str(cell), perception="oracle", seed=0, time_limit_s=10.0))
+    assert any("lie outside every robot's camera view from home" in w for w in r["warnings"])
+    (top,) = [o for o in r["objects"] if o["name"] == "Battery_Top"]
+    assert top["t_grasp"] is not None and top["robot"] is not None
+    grasps = [a for a in r["activity"] if a["kind"] == "grasp" and a["object"] == "Battery_Top"]
+    assert {a["robot"] for a in grasps} == {top["robot"]}  # the other robot never came down on it
+    assert r["protective_stops"] == 0 and r["collisions"] == 0
+
+
+def test_a_users_first_tree_without_recovery_or_yield_completes_a_generated_pack(capsys):
+    # tests/data/user_trees/simple.yaml: a failed move to a pregrasp left the target claimed; the robot's next
+    # RankTargets skipped it (claimed) and so did the other robot's, and both waited until the watchdog (17/18)
+    tree = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:101", perception="oracle", seed=0, time_limit_s=300.0))
+    assert r["stall"] is None and r["collisions"] == 0
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 18
+    (warning,) = r["warnings"]  # no YieldRequested: said before the run
+    assert f"{tree}:7:3: warning: no node of this tree obeys the coordinator's order to yield" in warning
+
+
+def test_five_robots_carry_a_cover_each_saw_only_in_part_without_touching_it():
+    # tests/data/user_cells/pentagon_x5.yaml on generated:106: the first robot claimed the cover from its own view
+    # (50 cm of 66); the planner carried a cover 16 cm short and another arm came down on the real one (2
+    # collisions, then both stuck). The views cut at their borders now grow the track to hold them all.
+    cell = Path(__file__).parent / "data" / "user_cells" / "pentagon_x5.yaml"
+    r = run_episode(RunOptions(cell=str(cell), pack="generated:106", perception="learned", seed=0, time_limit_s=10.0))
+    (top,) = [o for o in r["objects"] if o["name"] == "Battery_Top"]
+    assert top["in_correct_bin"]
+    assert r["collisions"] == 0 and r["protective_stops"] == 0

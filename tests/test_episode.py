@@ -83,8 +83,9 @@ def test_the_recording_shows_who_reads_and_writes_the_object_list(episode):
     _, _, rrd = episode
     texts = _texts(rrd, "/log/blackboard")
     declared = [t for t in texts if t.startswith("/objects: written by")]
-    assert declared and all(n in declared[0] for n in ("perceive", "reserve", "grasp", "drop"))
-    assert any(t.startswith("/objects: read by") and "rank" in t for t in texts)
+    # RankTargets writes too: it gives back a claim its robot left behind (docs/coordination.md)
+    assert declared and all(n in declared[0] for n in ("perceive", "rank", "reserve", "grasp", "drop"))
+    assert any(t.startswith("/objects: read by") and "straight_on" in t for t in texts)  # TargetKnown only reads
     assert any("ur10_2" in t and "perceive writes /objects" in t for t in texts)  # each write, as it happens
 
 

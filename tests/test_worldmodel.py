@@ -205,3 +205,62 @@ def test_where_a_cup_felt_nothing_the_same_detection_is_refused_but_not_one_besi
     (below,) = m.update([_det(0.03)], 3.0, tools=[])  # a cell's top 1 cm lower: what the track misjudged
     (beside,) = m.update([_det(0.04, cx=0.23)], 3.0, tools=[])  # 3 cm off: the cup's face did not cover it
     assert below.state == beside.state == TrackState.DETECTED
+
+
+def _strip(camera: str, cy: float, partial: bool = True) -> Detection:
+    """A strip of a 0.63 x 0.46 m cover at 0.13 m, as one camera sees it from home, cut at its image's border."""
+    return Detection("battery_top", 0.9, camera, (0.0, 0.0), (0, 0, 1, 1), np.array([0.0, cy, 0.13]), (0.0, cy, 0.63, 0.166, 0.0),
+                     0.13, 900, partial)
+
+
+def test_two_views_of_one_object_cut_at_their_borders_are_linked_and_never_claimed_by_two_robots():
+    # two robots side by side off the pack's axis: each saw a strip of the cover, 13 cm apart; each claimed one and
+    # both lifted the cover (protective stops, the cover dropped outside its bin)
+    from bt_disasm.reservations import Reservations
+
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    book = Reservations(m, {})
+    (north,) = m.update([_strip("ur10_1", 0.147)], 0.0, tools=[], seen_empty=lambda p: False)
+    (south,) = m.update([_strip("ur10_2", -0.148)], 0.0, tools=[], seen_empty=lambda p: False)
+    assert north.id != south.id and north.maybe_same == {south.id} and south.maybe_same == {north.id}
+    assert book.claim(north.id, "ur10_1", 0.0)
+    assert not book.claim(south.id, "ur10_2", 0.0)  # perhaps the object ur10_1 has claimed
+    m.set_state(north.id, TrackState.GRASPED, "ur10_1")
+    assert south.stale  # perhaps lifted with it: a look first
+
+
+def test_views_cut_at_their_borders_stay_apart_when_the_look_sees_empty_space_between_them():
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (a,) = m.update([_strip("ur10_1", 0.147)], 0.0, tools=[])
+    gap = m.update([_strip("ur10_2", -0.148)], 0.0, tools=[], seen_empty=lambda p: abs(p[1]) < 0.05)[0]
+    assert a.maybe_same == set() and gap.maybe_same == set()  # the floor seen between them: two objects
+    whole = m.update([_strip("ur10_2", -0.148, partial=False)], 0.0, tools=[])[0]
+    assert whole is gap  # seen again (associated), and a whole view links nothing
+    (c,) = m.update([dataclasses.replace(_strip("ur10_2", 0.2), object_class="plate")], 0.0, tools=[])
+    (d,) = m.update([dataclasses.replace(_strip("ur10_1", -0.2), object_class="plate", top_z=0.14,
+                                         grasp_point=np.array([0.0, -0.2, 0.14]))], 0.0, tools=[])
+    assert c.maybe_same == set() and d.maybe_same == set()  # 10 mm apart in height: two top faces
+
+
+def test_views_cut_at_their_borders_grow_a_track_to_hold_them_all_even_once_claimed():
+    # five robots round the pack each saw part of the cover; the first view (50 cm of its 66) was claimed at once,
+    # the planner carried a cover 16 cm short, and an arm came down on the real one
+    from bt_disasm.worldmodel import footprint_union
+
+    def part(cx: float, sx: float, partial: bool = True) -> Detection:
+        return Detection("battery_top", 0.9, "r", (0.0, 0.0), (0, 0, 1, 1), np.array([cx, 0.0, 0.13]), (cx, 0.0, sx, 0.40, 0.0),
+                         0.13, 900, partial)
+
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (tr,) = m.update([part(-0.08, 0.50)], 0.0, tools=[])
+    m.set_state(tr.id, TrackState.CLAIMED, "ur10_1")
+    m.update([part(0.0, 0.66)], 0.0, tools=[])  # another robot's view, cut too, but wider
+    assert np.allclose(tr.footprint[:4], (-0.0, 0.0, 0.66, 0.40), atol=1e-9)  # -0.33 .. 0.33: both views
+    assert np.allclose(tr.grasp_point, [-0.08, 0.0, 0.13])  # claimed: where its robot is going
+    m.update([part(0.02, 0.64, partial=False)], 0.0, tools=[])  # seen whole at last: that is its size
+    assert np.allclose(tr.footprint[:4], (0.02, 0.0, 0.64, 0.40)) and not tr.partial
+    m.update([part(0.1, 0.5)], 0.0, tools=[])  # a view cut again tells less than the whole one
+    assert np.allclose(tr.footprint[:4], (0.02, 0.0, 0.64, 0.40))
+    # turned footprints: the union is turned as the first
+    u = footprint_union((0.0, 0.15, 0.63, 0.166, 0.0), (0.0, -0.15, 0.166, 0.63, -math.pi / 2))
+    assert np.allclose(u, (0.0, 0.0, 0.63, 0.466, 0.0), atol=1e-6)

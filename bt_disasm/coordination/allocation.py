@@ -122,13 +122,14 @@ def rank_candidates(
     include_blocked: bool = False,
 ) -> list[Candidate]:
     """The targets ``me`` may take now, best first (``include_blocked``: also those only other robots are in
-    the way of). Never one another robot has claimed or holds, one seen only in part or before what lay on it
-    was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for."""
+    the way of). Never one another robot has claimed or holds (or perhaps a view of it), one seen only in part or
+    before what lay on it was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for."""
     if not active:
         return []
     others = list(others)
     priority = {c: i for i, c in enumerate(classes)}
     busy_at = [t.grasp_point[:2] for t in active if t.state in (TrackState.CLAIMED, TrackState.GRASPED) and t.owner != me.name]
+    theirs = {t.id for t in active if t.state == TrackState.CLAIMED and t.owner != me.name}
     shoulder = me.shoulder
     # what gates the policy (the paper's "nothing of a lower class while a higher one remains"): not what no
     # robot can take (out of every reach, no bin for it, or every robot with a bin just failed to reach it: a
@@ -149,6 +150,8 @@ def rank_candidates(
     for t in active:
         if t.state != TrackState.DETECTED or not policy.admits(t, gate, priority):
             continue
+        if t.maybe_same & theirs:
+            continue  # perhaps the object another robot has claimed, seen in part by another view
         if holdoffs.is_unreachable(me.name, t.id, now):
             continue  # this robot just failed to reach it: try the next best one
         if holdoffs.is_held_by_down(me.name, t.id):

@@ -39,3 +39,8 @@ class ImageView:
         (a carried object over the place it came from, an arm)."""
         px = self.pixel(point)
         return px is not None and bool(self.image.depth_m[px[1], px[0]] > px[2] - HIDDEN_IN_FRONT_M)
+
+    def sees_below(self, point: np.ndarray, margin_m: float) -> bool:
+        """The camera looks through ``point`` at a surface more than ``margin_m`` beyond it: nothing is there."""
+        px = self.pixel(point)
+        return px is not None and bool(self.image.depth_m[px[1], px[0]] > px[2] + margin_m)

@@ -107,3 +107,14 @@ def test_class_precedence_is_not_held_up_by_what_no_robot_can_take():
     binless = _track(4, "screw", 0.0)
     assert _rank([module, binless], policy=ClassPrecedence(), others=(RobotSite("right", RIGHT.base_xyz, ALL - {"screw"}),),
                  me=RobotSite("left", LEFT.base_xyz, ALL - {"screw"})) == [1]
+
+
+def test_a_view_that_may_be_the_object_another_robot_has_claimed_is_no_candidate():
+    # two strips of one cover, each seen by one robot from home (WorldModel links them: maybe_same)
+    north = _track(1, "battery_top", 0.0, 0.147, 0.13, maybe_same={2})
+    south = _track(2, "battery_top", 0.0, -0.148, 0.13, maybe_same={1})
+    assert sorted(_rank([north, south])) == [1, 2]  # nobody has claimed either
+    north.state, north.owner = TrackState.CLAIMED, "right"
+    assert _rank([north, south]) == []
+    north.owner = "left"  # the robot's own claim keeps nothing from it
+    assert _rank([north, south]) == [2]
