@@ -41,7 +41,7 @@ class Drop(DisasmBehaviour):
         sv.reservations.release_claims(robot, self.now)
         sv.reservations.release_zones(robot, self.now, at_home=False)
         tool = sv.world.link_pose(robot, "tool_link")[0]
-        sv.removals.dropped(robot, self.now, (float(tool[0]), float(tool[1])))
+        sv.removals.dropped(robot, self.now, (float(tool[0]), float(tool[1])), self.objects.tracks[target].height_m)
         sv.log("INFO", f"{robot} dropped {name}")
         self._until = self.now + self.get_input("settle_s")
         return py_trees.common.Status.RUNNING

@@ -24,6 +24,7 @@ class ObjectRecord:
     t_end: float | None = None
     path_length_m: float = 0.0
     drop_xy: tuple[float, float] | None = None  # where the tool released it (world x, y)
+    drop_height_m: float | None = None  # how tall the object is (WorldModel's estimate when it was lifted)
 
 
 @dataclass
@@ -48,14 +49,15 @@ class RemovalLog:
         if rec is not None:
             rec.name, rec.t_grasp = name, t
 
-    def dropped(self, robot: str, t: float, xy: tuple[float, float] | None = None) -> None:
+    def dropped(self, robot: str, t: float, xy: tuple[float, float] | None = None, height_m: float | None = None) -> None:
         rec = self._current.get(robot)
         if rec is not None:
-            rec.t_drop, rec.drop_xy = t, xy
+            rec.t_drop, rec.drop_xy, rec.drop_height_m = t, xy, height_m
 
-    def drop_points(self) -> list[tuple[float, float]]:
-        """Where every object so far was released (world x, y): the bins' fill, for the next drop's spot."""
-        return [r.drop_xy for r in self.records if r.drop_xy is not None]
+    def drop_points(self) -> list[tuple[float, float, float]]:
+        """Where every object so far was released (world x, y) and how tall it is (0 if unknown): the bins'
+        fill, for the next drop's spot."""
+        return [(*r.drop_xy, r.drop_height_m or 0.0) for r in self.records if r.drop_xy is not None]
 
     def home(self, robot: str, t: float) -> None:
         """Back home: a removal dropped and not ended yet ends here."""

@@ -153,16 +153,16 @@ BIN_MARGIN_M = 0.01  # an object dropped at a spot keeps this far inside the bin
 SPOTS_PER_SIDE = 2
 
 
-def drop_spots(b, long_m: float, short_m: float) -> list[np.ndarray]:
+def drop_spots(b, long_m: float, short_m: float, per_side: int = SPOTS_PER_SIDE) -> list[np.ndarray]:
     """The places side by side on bin ``b``'s floor (world x, y) where an object ``long_m`` x ``short_m`` fits
-    with its long side along the bin's: a grid over the bin's inside (up to ``SPOTS_PER_SIDE`` each way), one spot
+    with its long side along the bin's: a grid over the bin's inside (up to ``per_side`` each way), one spot
     if only one fits."""
     along_x = b.size[0] >= b.size[1]
     L, C = (b.size[0], b.size[1]) if along_x else (b.size[1], b.size[0])
     Li, Ci = L - 2 * BIN_MARGIN_M, C - 2 * BIN_MARGIN_M
-    # at most two spots each way: halving a pile each way is all a bin needs, and spots by the walls put an
-    # object grasped off its centre over a wall (a plate of generated:113 fell outside its bin)
-    nl, nc = (max(1, min(SPOTS_PER_SIDE, int(inner // max(size, 1e-6)))) for inner, size in ((Li, long_m), (Ci, short_m)))
+    # at most two spots each way by default: halving a pile each way is all a bin of flat objects needs, and spots
+    # by the walls put an object grasped off its centre over a wall (a plate of generated:113 fell outside its bin)
+    nl, nc = (max(1, min(per_side, int(inner // max(size, 1e-6)))) for inner, size in ((Li, long_m), (Ci, short_m)))
     out = []
     for i in range(nl):
         for j in range(nc):
@@ -172,34 +172,41 @@ def drop_spots(b, long_m: float, short_m: float) -> list[np.ndarray]:
     return out
 
 
-def drop_spot(b, long_m: float, short_m: float, earlier: list[tuple[float, float]], near=None) -> tuple[np.ndarray, bool]:
+def drop_spot(b, long_m: float, short_m: float, earlier: list[tuple[float, ...]], near=None,
+              height_m: float = 0.0) -> tuple[np.ndarray, bool]:
     """Where over bin ``b`` the next object goes, and whether the bin has other spots for it: of ``drop_spots``,
-    the one with the fewest ``earlier`` drops (x, y of the tool at release) under it, on a tie the one nearest
-    ``near`` (the robot's base: the shortest way; the bin's centre if None). Why: dropped at the centre every
-    time, a bin filled by one robot (16 leaf cells on the shipped pack) grows a pile above its walls, and the
-    last cells slide off it onto the floor."""
-    spots = drop_spots(b, long_m, short_m)
-    if len(spots) == 1:
-        return spots[0], False
+    the one with the fewest ``earlier`` drops (x, y of the tool at release, and the object's height) under it, on
+    a tie the one nearest ``near`` (the robot's base: the shortest way; the bin's centre if None). Why: dropped at
+    the centre every time, a bin filled by one robot (16 leaf cells on the shipped pack) grows a pile above its
+    walls, and the last cells slide off it onto the floor. If the pile at that spot and this object (``height_m``
+    tall) would stand above the bin's walls, a finer grid is tried, up to as many spots as fit side by side:
+    cylindrical cells standing 65 mm tall, four spots for 14 of them, were piled two high, over the walls."""
+    pts = np.array([e[:2] for e in earlier], dtype=float).reshape(-1, 2)
+    heights = np.array([e[2] if len(e) > 2 else 0.0 for e in earlier], dtype=float)
     along_x = b.size[0] >= b.size[1]
     half = np.array([long_m, short_m] if along_x else [short_m, long_m]) / 2
-    pts = np.array(earlier, dtype=float).reshape(-1, 2)
-
-    def under(s: np.ndarray) -> int:
-        return int(np.count_nonzero(np.all(np.abs(pts - s) <= half, axis=1))) if len(pts) else 0
-
     centre = np.asarray(b.center[:2] if near is None else near[:2], dtype=float)
-    best = min(range(len(spots)), key=lambda k: (under(spots[k]), round(float(np.linalg.norm(spots[k] - centre)), 6), k))
-    return spots[best], True
+    per_side = SPOTS_PER_SIDE
+    spots = drop_spots(b, long_m, short_m, per_side)
+    if len(spots) == 1:
+        return spots[0], False
+    while True:
+        under = [np.all(np.abs(pts - s) <= half, axis=1) if len(pts) else np.zeros(0, bool) for s in spots]
+        best = min(range(len(spots)), key=lambda k: (int(np.count_nonzero(under[k])), round(float(np.linalg.norm(spots[k] - centre)), 6), k))
+        per_side += 1
+        finer = drop_spots(b, long_m, short_m, per_side)
+        if float(heights[under[best]].sum()) + height_m <= b.size[2] or len(finer) == len(spots):
+            return spots[best], True
+        spots = finer
 
 
-def drop_poses(motion, cell, robot: str, track, drop_fit_m: float, earlier: list[tuple[float, float]] = ()) -> list[np.ndarray]:
+def drop_poses(motion, cell, robot: str, track, drop_fit_m: float, earlier: list[tuple[float, ...]] = ()) -> list[np.ndarray]:
     """Tool poses low over the robot's bin for the track's class, at the bin's ``drop_spot`` (``earlier``: where
     objects were dropped before): the object's long side along the bin's long side (or any quarter turn, if it
     fits either way and the bin has one spot for it)."""
     b = cell.bin_for(robot, track.object_class)
     sx, sy = track.footprint[2:4]
-    spot, several = drop_spot(b, max(sx, sy), min(sx, sy), list(earlier), cell.robot(robot).base_xyz)
+    spot, several = drop_spot(b, max(sx, sy), min(sx, sy), list(earlier), cell.robot(robot).base_xyz, track.height_m or 0.0)
     # release low over the bin (the cell's clearance above its walls) so nothing bounces out
     point = np.array([spot[0], spot[1], b.size[2] + cell.drop_clearance_m])
     bin_long = 0.0 if b.size[0] >= b.size[1] else np.pi / 2

@@ -71,6 +71,30 @@ def test_the_next_drop_goes_where_fewest_lie_nearest_the_robot_on_a_tie():
     assert not several and np.allclose(only, LEAF_BIN.center)
 
 
+def test_tall_objects_spread_over_a_finer_grid_before_a_pile_stands_above_the_walls():
+    # cylindrical cells standing 65 mm tall in a bin with 12 cm walls: four spots held 14 of them two high
+    base = (-0.56, 0.0, 0.0)
+    earlier: list[tuple[float, float, float]] = []
+    for _ in range(14):
+        spot, several = drop_spot(LEAF_BIN, 0.021, 0.021, earlier, base, height_m=0.065)
+        assert several
+        earlier.append((float(spot[0]), float(spot[1]), 0.065))
+    piles = {}
+    for x, y, h in earlier:
+        piles[(round(x, 4), round(y, 4))] = piles.get((round(x, 4), round(y, 4)), 0.0) + h
+    assert max(piles.values()) <= LEAF_BIN.size[2]  # none above the walls
+    assert len(piles) == 14  # each on the floor: a 2 x 2 grid, then 3 x 3, then 4 x 4
+    # flat objects stay on the 2 x 2 grid (the old spots, away from the walls), however many
+    flat: list[tuple[float, float, float]] = []
+    for _ in range(16):
+        spot, _ = drop_spot(LEAF_BIN, 0.03, 0.03, flat, base, height_m=0.0095)
+        flat.append((float(spot[0]), float(spot[1]), 0.0095))
+    assert len({(round(x, 4), round(y, 4)) for x, y, _ in flat}) == 4
+    # a big object has one spot whatever the pile
+    only, several = drop_spot(LEAF_BIN, 0.30, 0.30, [(*LEAF_BIN.center, 0.1)] * 3, base, height_m=0.05)
+    assert not several and np.allclose(only, LEAF_BIN.center)
+
+
 def test_picks_go_over_the_centre_first_then_off_it_as_far_as_the_cup_seals_on_the_face():
     # a 7 cm x 26 cm cell turned 30 degrees: across it the cup can move 35 - 22 - 3 = 10 mm, along it no farther
     # than its radius (the object's centre stays under the cup's face)
