@@ -118,6 +118,8 @@ def _run(args: argparse.Namespace) -> int:
                     progress.update(task, total=info.total, completed=info.removed, info=f"{info.removed}/{info.total} removed · sim {info.sim_time:6.1f} s")
 
             episode = Episode(opts, on_tick)
+            for text in episode.warnings:
+                err.print(text, style="yellow", markup=False, highlight=False, soft_wrap=True)
             if args.groot2 is not None:
                 server = _groot2_server(episode, opts, args.groot2)
                 err.print(f"Groot2: serving the tree on port {args.groot2} (connect Groot2 or `btview` to "

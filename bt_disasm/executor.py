@@ -30,8 +30,10 @@ from .planning.scene import PlanningScene
 from .reservations import Reservations
 from .resources import resolve_named
 from .services import Services
-from .treefile import load_tree
-from .worldmodel import TrackState, TrayGate, WorldModel
+from .treefile import build_tree, parse_tree_file
+from .worldmodel import TrackState, TrayGate, WorldModel, inside_footprint
+
+NEVER_SEEN_LEVEL_M = 0.01  # a track this close in height to an object's top face, over its centre, was a sighting of it
 
 
 @dataclass
@@ -74,11 +76,12 @@ class Episode:
         self.on_report: Callable[[dict], None] | None = None  # called with the report before the recording closes
         self.stop_reason: str | None = None  # set (e.g. by a signal handler) to end the run at the next tick
         self.downed: set[str] = set()  # robots taken out of the run from outside (the fault injector's are added)
-        from .validation import load_run_inputs
+        from .validation import cell_pack_warnings, load_run_inputs
 
         self.cell: CellConfig
         self.pack: PackConfig
         self.cell, self.pack = load_run_inputs(opts)  # options and files, every problem at once, before any world
+        self.warnings = [str(d) for d in cell_pack_warnings(self.cell, self.pack)]  # printed by the CLI, in the report
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
             self.cell = dataclasses.replace(self.cell, perception=opts.perception)
@@ -90,7 +93,11 @@ class Episode:
         from .treefile.plugins import extended_registry
 
         registry = extended_registry(plugins=opts.plugins)
-        root = load_tree(self.tree_file, self.robot_names, registry, overrides=opts.overrides, search_paths=opts.include_paths)
+        from .treefile.validate import tree_warnings
+
+        doc = parse_tree_file(self.tree_file, self.robot_names, opts.include_paths)
+        root = build_tree(doc, registry, overrides=opts.overrides)
+        self.warnings += [str(d) for d in tree_warnings(doc)]
         from .treefile.ticking import LeanBehaviourTree
 
         self.tree = LeanBehaviourTree(root)  # py_trees' tree, less a per-tick walk that nothing uses
@@ -106,7 +113,8 @@ class Episode:
         w = self.world
         oz, sz = self.pack.origin[2], self.pack.tray.outer[2]
         (x0, y0), (x1, y1) = self.pack.tray_bounds()
-        model = WorldModel((x0, y0, oz), (x1, y1, oz + sz + 0.03), tray=TrayGate.from_pack(self.pack))
+        model = WorldModel((x0, y0, oz), (x1, y1, oz + sz + 0.03), tray=TrayGate.from_pack(self.pack),
+                           floor_z=oz + self.pack.tray.floor)
         scene = PlanningScene(
             w.fixtures,
             [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in self.cell.robots],
@@ -152,6 +160,8 @@ class Episode:
             coordinator=coordinator,
         )
         motion.on_commit = coordinator.committed
+        for text in self.warnings:
+            self.services.log("WARN", text)
         from .probe import EpisodeProbe
 
         self.probe = EpisodeProbe(self.services, self.robot_names, charge_compute=opts.charge_compute)
@@ -288,6 +298,21 @@ class Episode:
         sv = self.services
         return objects_left(sv, sv.coordinator.left_by_all) if sv.coordinator.holdoffs.given_up else []
 
+    def _never_seen(self) -> list[str]:
+        """The objects still in place that no track ever lay on (ground truth, for the report only): no track's
+        footprint holds the centre of the object's top face, level with it (1 cm)."""
+        tracks = list(self.services.model.tracks.values())
+        out = []
+        for spec in self.pack.objects:
+            obj = self.world.objects[spec.name]
+            if obj.removed:
+                continue
+            (x, y, z), _ = self.world.object_pose(spec.name)
+            top = z + spec.half_height
+            if not any(abs(t.top_z - top) <= NEVER_SEEN_LEVEL_M and inside_footprint(t.footprint, x, y) for t in tracks):
+                out.append(spec.name)
+        return out
+
     def _tips(self, workers: dict) -> dict[str, str]:
         """Where each robot's tree stands: its deepest running node and what that node says, what it holds, and
         its last warning."""
@@ -365,7 +390,7 @@ class Episode:
         reasons = object_reasons(self.cell, self.pack, objects, removed={n: o.removed for n, o in w.objects.items()},
                                  held=held, end=end, downed=self.downed | self._robots_down(),
                                  in_way_of_down=self.faults.left_to_down() + self.faults.dropped_outside if self.faults is not None else (),
-                                 given_up=self._given_up())
+                                 given_up=self._given_up(), never_seen=self._never_seen())
         for o in objects:
             o["reason"] = reasons[o["name"]]
             o["held_by"] = held.get(o["name"])
@@ -408,6 +433,7 @@ class Episode:
             "detections_refused": sv.model.refused,  # over the tray's walls below the rim (worldmodel.TrayGate)
             "planning": sv.motion.stats.summary(),
             "wall_time_s": _r(self.wall_time_s, 2),
+            "warnings": self.warnings,  # what the validator warned of before the run (validation.cell_pack_warnings)
             "events": [(_r(t), lvl, txt) for t, lvl, txt in events],
             "events_total": n_events,  # "events" is the last EVENTS_KEPT of them when there were more
             "faults": self._faults_report(objects),

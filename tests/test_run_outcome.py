@@ -107,6 +107,12 @@ def test_object_reasons_name_the_cause():
     down = object_reasons(one, pack, _objects(pack, {}, set()), removed={n: False for n in names}, held={},
                           end="tree", downed={one.robots[0].name})
     assert down["Battery_Top"] == "robot down"
+    # left in place, uncovered, and no track ever lay on it: perception never found it (unless time ran out first)
+    unseen = {n: object_reasons(cell, pack, objs, removed=removed, held={}, end=end, never_seen={"Cable_1", "Cable_2"})
+              for n, end in (("tree", "tree"), ("stall", "stall"), ("time", "time limit"))}
+    assert unseen["tree"]["Cable_1"] == unseen["stall"]["Cable_1"] == "never seen"
+    assert unseen["time"]["Cable_1"] == "time limit"
+    assert unseen["tree"]["Cable_2"] == "covered"  # Screw_4 still holds it: that comes first
 
 
 def test_end_message_for_a_complete_run_is_none():
@@ -160,3 +166,16 @@ def test_an_object_no_robot_can_pick_is_reported_given_up_not_left_silently():
     assert reasons == {"Top": None, "Free": None, "Stuck": "given up"}
     assert not r["complete"] and r["stall"] is None
     assert end_message(r).endswith("2/3 objects in their right bin; not: 1 given up")
+
+
+def test_objects_perception_never_found_are_reported_never_seen():
+    # cylindrical cells, a shape learned perception was never trained on: the tree ends with most of them in the
+    # tray, unseen; the report says so instead of "tree ended"
+    pack = Path(__file__).parent / "data" / "user_packs" / "cylinder_grid.yaml"
+    from bt_disasm.executor import run_episode
+
+    r = run_episode(RunOptions(cell="ur10_x2", pack=str(pack), perception="learned", seed=0, time_limit_s=120.0))
+    unseen = [o for o in r["objects"] if o["reason"] == "never seen"]
+    assert unseen and all(o["class"] == "leaf_cell" and o["t_start"] is None for o in unseen)
+    assert r["end"] == "tree" and not r["complete"]
+    assert f"{len(unseen)} never seen" in end_message(r)

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from bt_disasm.config import load_cell
-from bt_disasm.validation import InputError, check_together, load_inputs, load_pack_checked
+from bt_disasm.validation import InputError, cell_pack_warnings, check_together, load_inputs, load_pack_checked
 from bt_disasm.validation.source import parse_yaml
 
 DATA = Path(__file__).parent / "data"
@@ -178,3 +178,52 @@ def test_input_and_tree_file_errors_cross_process_boundaries_whole():
     tree = TreeFileError([Diagnostic.at(Location("t.yaml", 3, 5), "no such node 'Sequnce'", "did you mean 'Sequence'?")])
     again = pickle.loads(pickle.dumps(tree))
     assert again.errors == tree.errors and str(again) == str(tree)
+
+
+def test_objects_no_home_view_sees_are_warned_of_at_a_home_posture_with_the_pan_that_sees_them(tmp_path):
+    aimed = DATA / "user_cells" / "side_by_side_x2.yaml"
+    c, p, errors = load_inputs(aimed, "nissan_env200")
+    assert errors == [] and cell_pack_warnings(c, p) == []
+    # the same cell with the shipped home posture, as a user copies it: both cameras look past the pack
+    lines = aimed.read_text().splitlines()
+    homes = [i for i, line in enumerate(lines) if "home_q:" in line]
+    for i in homes:
+        lines[i] = re.sub(r"\[[0-9.]+,", "[2.4593,", lines[i])
+    copied = tmp_path / "copied.yaml"
+    copied.write_text("\n".join(lines) + "\n")
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", "--cell", str(copied), "--pack", "nissan_env200"],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr  # a warning refuses nothing
+    (warning,) = [x for x in done.stderr.splitlines() if ": warning: " in x]
+    assert warning.startswith(f"{copied}:{homes[0] + 1}:")  # at the home posture of the robot that sees least
+    assert "2 of the 24 objects of pack nissan_env200 lie outside every robot's camera view from home" in warning
+    pans = re.findall(r"(ur10_\d) sees \d+ of the 24; with home_q\[0\] ([0-9.]+) it would see 24", warning)
+    assert [r for r, _ in pans] == ["ur10_1", "ur10_2"]
+    for i, (_, q0) in zip(homes, pans):  # the pans the hint gives see every object
+        lines[i] = re.sub(r"\[[0-9.]+,", f"[{q0},", lines[i])
+    copied.write_text("\n".join(lines) + "\n")
+    c, p, errors = load_inputs(copied, "nissan_env200")
+    assert errors == [] and cell_pack_warnings(c, p) == []
+
+
+def test_shipped_cells_see_every_object_from_home():
+    packs = [load_pack_checked(p) for p in ("nissan_env200", str(DATA / "wide_tray_deadlock.yaml"), "generated:101")]
+    for cell in ("ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"):
+        c = load_cell(cell)
+        for pack in packs:
+            assert cell_pack_warnings(c, pack) == [], (cell, pack.name)
+
+
+def test_a_tree_for_several_robots_without_a_yield_node_is_warned_of():
+    from bt_disasm.resources import resolve_named
+    from bt_disasm.treefile import parse_tree_file
+    from bt_disasm.treefile.validate import tree_warnings
+
+    simple = DATA / "user_trees" / "simple.yaml"
+    (warning,) = tree_warnings(parse_tree_file(simple, ["ur10_1", "ur10_2"]))
+    assert str(warning).startswith(f"{simple}:7:3: warning: no node of this tree obeys the coordinator's order to yield")
+    assert tree_warnings(parse_tree_file(simple, ["ur10_1"])) == []  # one robot blocks nobody
+    for shipped in ("disassembly", "paper_alternating"):
+        assert tree_warnings(parse_tree_file(resolve_named(shipped, "trees"), ["ur10_1", "ur10_2", "ur10_3"])) == []
+    done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", str(simple)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stderr.count(": warning: ") == 1 and ": ok (tree 'Main'" in done.stdout

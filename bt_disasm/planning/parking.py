@@ -18,13 +18,17 @@ def dist_to_polygon(pt: np.ndarray, poly: np.ndarray) -> float:
     """Distance from a 2-D point to a convex polygon (0 inside)."""
     inside = True
     best = math.inf
-    for i in range(len(poly)):
-        a, b = poly[i], poly[(i + 1) % len(poly)]
-        ab, ap = b - a, pt - a
-        if ab[0] * ap[1] - ab[1] * ap[0] < 0:
+    px, py = float(pt[0]), float(pt[1])
+    corners = poly.tolist()  # plain floats: the pack generator's checks ask this thousands of times a pack
+    n = len(corners)
+    for i in range(n):
+        (ax, ay), (bx, by) = corners[i], corners[(i + 1) % n]
+        abx, aby, apx, apy = bx - ax, by - ay, px - ax, py - ay
+        if abx * apy - aby * apx < 0:
             inside = False
-        t = float(np.clip(ap @ ab / max(ab @ ab, 1e-12), 0.0, 1.0))
-        best = min(best, float(np.linalg.norm(a + t * ab - pt)))
+        t = min(max((apx * abx + apy * aby) / max(abx * abx + aby * aby, 1e-12), 0.0), 1.0)
+        dx, dy = ax + t * abx - px, ay + t * aby - py
+        best = min(best, math.sqrt(dx * dx + dy * dy))
     # corners are listed counter-clockwise: a point left of every edge is inside
     return 0.0 if inside else best
 

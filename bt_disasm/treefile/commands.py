@@ -169,6 +169,10 @@ def _validate(args: argparse.Namespace) -> int:
         except InputError as e:
             cell, errors = None, e.errors
     _print_errors(errors)
+    if cell is not None and pack is not None and not errors:
+        from bt_disasm.validation import cell_pack_warnings
+
+        _print_errors(cell_pack_warnings(cell, pack))
     if cell is not None and not errors and not args.quiet and (pack is not None or not args.files):
         fits = f", fits pack {pack.name} ({len(pack.objects)} objects)" if pack is not None else ""
         print(f"{cell.path}: ok ({len(cell.robots)} robots, {len(cell.bins)} bins{fits})")
@@ -193,6 +197,9 @@ def _validate(args: argparse.Namespace) -> int:
             _print_errors(e.errors)
             failed += 1
             continue
+        from .validate import tree_warnings
+
+        _print_errors(tree_warnings(doc))
         if not args.quiet:
             count = sum(1 for _ in root.iterate())
             print(f"{path}: ok (tree '{doc.main_tree_id}', {count} nodes, robots: {', '.join(robots)})")

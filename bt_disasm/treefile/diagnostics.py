@@ -32,14 +32,15 @@ class Diagnostic:
     col: int
     message: str
     hint: str = ""
+    severity: str = "error"  # or "warning": printed, never refused (what may go wrong, not what cannot work)
 
     @classmethod
-    def at(cls, loc: Location, message: str, hint: str = "") -> Diagnostic:
+    def at(cls, loc: Location, message: str, hint: str = "", severity: str = "error") -> Diagnostic:
         """Build a diagnostic at *loc*."""
-        return cls(loc.file, loc.line, loc.col, message, hint)
+        return cls(loc.file, loc.line, loc.col, message, hint, severity)
 
     def __str__(self) -> str:
-        text = f"{self.file}:{self.line}:{self.col}: error: {self.message}"
+        text = f"{self.file}:{self.line}:{self.col}: {self.severity}: {self.message}"
         if self.hint:
             text += f" (hint: {self.hint})"
         return text

@@ -507,3 +507,21 @@ class _Validator:
         if tree_id not in self._used_keys:
             self._used_keys[tree_id] = tree_keys(self.trees[tree_id])
         return self._used_keys[tree_id]
+
+
+YIELD_NODE = "YieldRequested"
+
+
+def tree_warnings(doc: TreeDocument) -> list[Diagnostic]:
+    """What may go wrong though the file is valid: a tree for several robots in which no node obeys the
+    coordinator's order to yield (``YieldRequested``). Robots that block each other then wait until the watchdog
+    ends the run (a simple first tree stalled on two of four packs: docs/trees.md, "Getting out of each other's
+    way"). A warning: a tree that never lets its robots block each other needs none."""
+    if len(doc.robots) < 2 or doc.root.find(f".//{YIELD_NODE}") is not None:
+        return []
+    main = doc.trees.get(doc.main_tree_id or "")
+    loc = doc.location(main) if main is not None else Location(doc.path, 1, 1)
+    return [Diagnostic.at(loc, f"no node of this tree obeys the coordinator's order to yield ({YIELD_NODE}): robots that "
+                               f"block each other ({', '.join(doc.robots)}) wait until the watchdog ends the run",
+                          "start each robot's cycle with the yield_if_asked block of trees/robot_worker.yaml "
+                          "(docs/trees.md, \"Getting out of each other's way\")", severity="warning")]

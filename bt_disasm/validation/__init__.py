@@ -13,6 +13,7 @@ Every problem is a :class:`~bt_disasm.treefile.diagnostics.Diagnostic` printed a
 4. the cell and the pack together (:func:`check_together`): the tray clear of the bins and bases, every object
    within reach (the cell's ``coordination.reach_fraction``, 85 %) of a robot with a bin for its class, and it
    fits that bin.
+5. warnings, printed and never refused (:func:`cell_pack_warnings`): objects no robot's camera sees from home.
 
 The tree file is checked by :mod:`bt_disasm.treefile` against the cell's robots. ``bt-disasm validate --cell C
 --pack P [TREE]`` runs all of it and nothing else; ``bt-disasm run`` runs it before building the world.
@@ -45,12 +46,13 @@ class InputError(ConfigError):
         return type(self), (self.errors,)
 
 
-def _diagnostics(problems: Iterable[geometry.Problem], sources: dict[str, Source | None], names: dict[str, str]) -> list[Diagnostic]:
+def _diagnostics(problems: Iterable[geometry.Problem], sources: dict[str, Source | None], names: dict[str, str],
+                 severity: str = "error") -> list[Diagnostic]:
     out = []
     for p in problems:
         src = sources.get(p.file)
         loc = src.at(p.where) if src is not None else Location(names[p.file], 1, 1)
-        out.append(Diagnostic.at(loc, p.message, p.hint))
+        out.append(Diagnostic.at(loc, p.message, p.hint, severity))
     return out
 
 
@@ -111,8 +113,17 @@ def check_together(cell: CellConfig, pack: PackConfig) -> list[Diagnostic]:
     problems = geometry.cell_pack_problems(cell, pack, cell.coordination.reach_fraction)
     if not problems:  # the costlier check last (PyBullet, about 0.1 s the first time)
         problems = geometry.home_clearance_problems(cell, pack)
-    return _diagnostics(problems, {"cell": cell.source, "pack": pack.source},
-                        {"cell": str(cell.path), "pack": str(pack.path)})
+    return _together(problems, cell, pack)
+
+
+def cell_pack_warnings(cell: CellConfig, pack: PackConfig) -> list[Diagnostic]:
+    """What may go wrong with this pack in this cell, though both are valid: objects no robot's camera sees from
+    home. ``validate`` and ``run`` print these; nothing is refused."""
+    return _together(geometry.home_view_problems(cell, pack), cell, pack, severity="warning")
+
+
+def _together(problems: Iterable[geometry.Problem], cell: CellConfig, pack: PackConfig, severity: str = "error") -> list[Diagnostic]:
+    return _diagnostics(problems, {"cell": cell.source, "pack": pack.source}, {"cell": str(cell.path), "pack": str(pack.path)}, severity)
 
 
 def load_inputs(cell: str | Path, pack: str | Path) -> tuple[CellConfig | None, PackConfig | None, list[Diagnostic]]:

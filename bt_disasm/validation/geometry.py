@@ -45,24 +45,28 @@ class Problem:
 def rect(cx: float, cy: float, sx: float, sy: float, yaw: float) -> np.ndarray:
     """The corners of an sx x sy rectangle centred at (cx, cy), turned by yaw."""
     c, s = math.cos(yaw), math.sin(yaw)
-    half = np.array([[sx, sy], [-sx, sy], [-sx, -sy], [sx, -sy]]) / 2
-    return half @ np.array([[c, -s], [s, c]]).T + np.array([cx, cy])
+    hx, hy = sx / 2, sy / 2
+    return np.array([(x * c - y * s + cx, x * s + y * c + cy) for x, y in ((hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy))])
 
 
 def overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    """Do two convex polygons overlap (separating axis test)?"""
-    for poly in (a, b):
-        for i in range(len(poly)):
-            edge = poly[(i + 1) % len(poly)] - poly[i]
-            axis = np.array([-edge[1], edge[0]])
-            pa, pb = a @ axis, b @ axis
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
+    """Do two convex polygons overlap (separating axis test)? In plain floats: the pack generator asks it some
+    ten thousand times a pack, and numpy's per-call cost on four corners was most of a pack's drawing time."""
+    pa, pb = a.tolist(), b.tolist()
+    for poly in (pa, pb):
+        n = len(poly)
+        for i in range(n):
+            (x0, y0), (x1, y1) = poly[i], poly[(i + 1) % n]
+            ax, ay = y0 - y1, x1 - x0  # the edge's normal
+            da = [x * ax + y * ay for x, y in pa]
+            db = [x * ax + y * ay for x, y in pb]
+            if max(da) <= min(db) or max(db) <= min(da):
                 return False
     return True
 
 
 def inside(poly: np.ndarray, half_x: float, half_y: float) -> bool:
-    return bool(np.all(np.abs(poly[:, 0]) <= half_x) and np.all(np.abs(poly[:, 1]) <= half_y))
+    return all(abs(x) <= half_x and abs(y) <= half_y for x, y in poly.tolist())
 
 
 def bin_rect(b, margin: float = 0.0) -> np.ndarray:
@@ -339,7 +343,27 @@ def _span(values: Iterable[float]) -> str:
 
 
 HOME_CLEARANCE_M = 0.02
-_ARM_CLIENTS: dict[tuple, tuple[int, list[tuple[str, int]]]] = {}  # the cell's arms at home -> (client, bodies)
+# the cell's arms at home -> (client, [(robot, body, camera link)])
+_ARM_CLIENTS: dict[tuple, tuple[int, list[tuple[str, int, int]]]] = {}
+
+
+def _arms_at_home(cell: CellConfig) -> tuple[int, list[tuple[str, int, int]]]:
+    """A PyBullet client with the cell's arms at home, kept per arm layout."""
+    import pybullet as p
+
+    from ..sim.world import load_arm
+
+    key = tuple((rb.name, rb.base_xyz, rb.base_yaw, rb.home_q) for rb in cell.robots)
+    if key not in _ARM_CLIENTS:
+        c = p.connect(p.DIRECT)
+        bodies = []
+        for rb in cell.robots:
+            body, links = load_arm(c, rb.base_xyz, rb.base_yaw)
+            for j, v in enumerate(rb.home_q):
+                p.resetJointState(body, j, float(v), physicsClientId=c)
+            bodies.append((rb.name, body, links["camera_link"]))
+        _ARM_CLIENTS[key] = (c, bodies)
+    return _ARM_CLIENTS[key]
 
 
 def home_clearance_problems(cell: CellConfig, pack: PackConfig) -> list[Problem]:
@@ -347,29 +371,102 @@ def home_clearance_problems(cell: CellConfig, pack: PackConfig) -> list[Problem]
     base, at tray height): checked on the arms' own collision shapes, in a PyBullet client kept per arm layout."""
     import pybullet as p
 
-    from ..sim.world import Box, create_static_boxes, fixture_boxes, load_arm
+    from ..sim.world import Box, create_static_boxes, fixture_boxes
 
-    key = tuple((rb.name, rb.base_xyz, rb.base_yaw, rb.home_q) for rb in cell.robots)
-    if key not in _ARM_CLIENTS:
-        c = p.connect(p.DIRECT)
-        bodies = []
-        for rb in cell.robots:
-            body, _ = load_arm(c, rb.base_xyz, rb.base_yaw)
-            for j, v in enumerate(rb.home_q):
-                p.resetJointState(body, j, float(v), physicsClientId=c)
-            bodies.append((rb.name, body))
-        _ARM_CLIENTS[key] = (c, bodies)
-    c, bodies = _ARM_CLIENTS[key]
+    c, bodies = _arms_at_home(cell)
     boxes = [b for b in fixture_boxes(cell, pack) if b.name.startswith("tray")]
     for o in pack.objects:
         if o.object_class == "battery_top" and o.shape == "box":
             boxes.append(Box(o.name, pack.world_xyz(o), tuple(o.size), yaw=pack.world_yaw(o)))
     tray = create_static_boxes(c, boxes)
     out = []
-    for i, (name, body) in enumerate(bodies):
+    for i, (name, body, _) in enumerate(bodies):
         if p.getClosestPoints(body, tray, HOME_CLEARANCE_M, physicsClientId=c):
             out.append(Problem("cell", ("robots", i, "home_q"),
                                f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover",
                                "turn its shoulder (home_q[0]) away from the pack, or move the base"))
     p.removeBody(tray, physicsClientId=c)
     return out
+
+
+PAN_STEP_DEG = 1.0  # the shoulder-pan turns tried for a hint, up to PAN_RANGE_DEG each way
+PAN_RANGE_DEG = 90.0
+
+
+def in_view(T_world_cam: np.ndarray, camera, points: np.ndarray) -> np.ndarray:
+    """Which points project inside the image of a camera at ``T_world_cam`` (OpenCV axes; occlusion not tested)."""
+    R, t = T_world_cam[:3, :3], T_world_cam[:3, 3]
+    pc = (points - t) @ R
+    z = pc[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = camera.fx * pc[:, 0] / z + camera.width / 2
+        v = camera.fy * pc[:, 1] / z + camera.height / 2
+    return (z > camera.near) & (z < camera.far) & (u >= 0) & (u < camera.width) & (v >= 0) & (v < camera.height)
+
+
+def object_tops(pack: PackConfig) -> np.ndarray:
+    """The centre of each object's top face, in world coordinates (N x 3), in the pack file's order."""
+    return np.array([pack.world_xyz(o) for o in pack.objects]) + np.array([[0.0, 0.0, o.half_height] for o in pack.objects])
+
+
+def home_views(cell: CellConfig, points: np.ndarray, pan: tuple[str, float] | None = None) -> dict[str, np.ndarray]:
+    """Per robot, which of ``points`` its camera sees from home; with ``pan`` (robot, shoulder pan), only that
+    robot's, its home_q[0] turned to the pan."""
+    import pybullet as p
+
+    from ..sim.kinematics import matrix_from_quat, pose_matrix
+
+    c, bodies = _arms_at_home(cell)
+    out = {}
+    for rb, (name, body, cam) in zip(cell.robots, bodies):
+        if pan is not None and name != pan[0]:
+            continue
+        if pan is not None:
+            p.resetJointState(body, 0, pan[1], physicsClientId=c)
+        pos, quat = p.getLinkState(body, cam, computeForwardKinematics=True, physicsClientId=c)[4:6]
+        if pan is not None:
+            p.resetJointState(body, 0, rb.home_q[0], physicsClientId=c)
+        out[name] = in_view(pose_matrix(pos, matrix_from_quat(quat)), cell.camera, points)
+    return out
+
+
+def best_pan(cell: CellConfig, points: np.ndarray, robot: str, seen_now: int) -> tuple[float, int]:
+    """The shoulder pan (home_q[0], radians) whose home view takes in most of ``points``, and how many (``seen_now``:
+    how many the home posture sees). Why the pan only: turning the whole posture about the base keeps its shape."""
+    q_home = cell.robot(robot).home_q[0]
+    best = (q_home, seen_now)
+    for step in range(1, int(PAN_RANGE_DEG / PAN_STEP_DEG) + 1):
+        for sign in (-1, 1):
+            q0 = q_home + sign * math.radians(step * PAN_STEP_DEG)
+            n = int(home_views(cell, points, (robot, q0))[robot].sum())
+            if n > best[1]:
+                best = (q0, n)
+    return best
+
+
+def home_view_problems(cell: CellConfig, pack: PackConfig) -> list[Problem]:
+    """Objects whose top face no robot's camera sees from home: they are found only if a look from elsewhere
+    happens to take them in (two robots side by side off the pack's axis, with the shipped home posture, each saw a
+    strip of the cover, and the run stalled with objects never seen). A warning, not an error: a tree may look
+    from other poses. The hint names, per robot that misses some of them, the shoulder pan that sees most."""
+    points = object_tops(pack)
+    views = home_views(cell, points)
+    seen = np.any(np.array(list(views.values())), axis=0)
+    if seen.all():
+        return []
+    index = {r.name: i for i, r in enumerate(cell.robots)}
+    unseen = [o.name for o, s in zip(pack.objects, seen) if not s]
+    worst = min(views, key=lambda r: (views[r].sum(), index[r]))
+    hints = []
+    for name in sorted(views, key=index.__getitem__):
+        if views[name].all():
+            continue
+        q0, n = best_pan(cell, points, name, int(views[name].sum()))
+        hints.append(f"{name} sees {views[name].sum()} of the {len(points)}" + (
+            f"; with home_q[0] {q0:.4f} it would see {n}" if n > views[name].sum() else ""))
+    lie = "lies" if len(unseen) == 1 else "lie"
+    return [Problem("cell", ("robots", index[worst], "home_q"),
+                    f"{len(unseen)} of the {len(points)} objects of pack {pack.name} {lie} outside every robot's camera view "
+                    f"from home ({', '.join(unseen[:4])}{', ...' if len(unseen) > 4 else ''}): "
+                    f"{'it' if len(unseen) == 1 else 'they'} may never be found",
+                    "; ".join(hints) + " (or turn the base towards the pack: base_yaw_deg)")]
