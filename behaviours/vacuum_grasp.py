@@ -73,7 +73,8 @@ class VacuumGrasp(DisasmBehaviour):
             self._segment = self.sv.motion.commit(self.robot, make(), label)
             self._pending = None
             if label == "approach":  # stop at once on a surface felt well above the target's top
-                self._guard = self.sv.grippers[self.robot].guard(pick.guard_height(self._track, self.params.unseen_margin_m), self.params.guard_gap_m)
+                self._guard = self.sv.grippers[self.robot].guard(pick.guard_height(self._track, self.params.unseen_margin_m), self.params.guard_gap_m,
+                                                                 touch_m=self.params.touch_m)
         except (ConflictError, BlockedError) as e:  # others rest or pick in the way: they move on
             if optional and isinstance(e, BlockedError):
                 self._segment = self._pending = None
@@ -110,7 +111,14 @@ class VacuumGrasp(DisasmBehaviour):
             if self._error is not None:
                 return self.fail(self._error)
             if self._segment is not None and self._segment.aborted and self._guard is not None and self._guard.tripped:
-                self._on_unseen()
+                if self._guard.touched:  # the face met early, not above the target's top: the cup is down
+                    t, felt = self._guard.tripped
+                    sv.log("INFO", f"{robot}: the cup met {self._track.label}'s face {(felt - self._track.grasp_point[2]) * 1000:.1f} mm "
+                                   f"above its perceived grasp point at t={t:.2f} s")
+                    self._segment = None
+                    self._on_contact()
+                else:
+                    self._on_unseen()
                 continue
             if self._segment is not None and self._segment.aborted:
                 return self.fail("protective stop")
@@ -143,6 +151,11 @@ class VacuumGrasp(DisasmBehaviour):
         self.objects_written()
         self._reason = "something not seen lies on the target"
         self._segment = None
+        self._back_out()
+
+    def _back_out(self) -> None:
+        """Retreat the way the approach came (to the pregrasp); the behaviour fails with ``_reason`` there."""
+        sv, robot = self.sv, self.robot
         self._phase = "retreat"
         self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
 
@@ -154,15 +167,22 @@ class VacuumGrasp(DisasmBehaviour):
             gripper.unguard()
             self._guard = None
         touched = gripper.sense()
-        if touched is not None and not gripper.attach(touched) and gripper.seal_failed:
+        attached = touched is not None and gripper.attach(touched)
+        if touched is not None and not attached and gripper.seal_failed:
             # the cup felt the object but the vacuum did not seal (an injected fault): the track is right, so
             # the claim and the pick corridor stay for a regrasp from above (GraspSealFailed in the tree)
             self._reason = "the vacuum did not seal"
             self._keep_corridor = True
-            self._phase = "retreat"
-            self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
+            self._back_out()
             return
-        if touched is None or gripper.held != touched:
+        if touched is not None and not attached and gripper.held_fast:
+            # the cup sealed and the object stayed down: the track is right, but something unseen holds it
+            self._reason = "it would not come up: something not seen holds it down"
+            self._track.object_name = touched  # for the report's reason
+            self.coordinator.held_fast(self._track.id, self.now)
+            self._back_out()
+            return
+        if not attached:
             # back out the way it came: left hovering in the pack, every later plan would start in
             # collision with the perceived target
             self._reason = "no contact at the suction cup"
@@ -172,8 +192,7 @@ class VacuumGrasp(DisasmBehaviour):
             # centre, a top face level with the cup would have touched it
             self.objects.felt_nothing(self._track.id, CUP_RADIUS / 2)
             self.objects_written()
-            self._phase = "retreat"
-            self._start(lambda: sv.motion.cartesian(robot, [self._above], self._ignore, "retreat"), "retreat")
+            self._back_out()
             return
         tr = self._track
         tr.object_name = touched

@@ -295,8 +295,16 @@ class Episode:
         found a way to reach them, again and again."""
         from .faults.runtime import objects_left
 
-        sv = self.services
-        return objects_left(sv, sv.coordinator.left_by_all) if sv.coordinator.holdoffs.given_up else []
+        sv, c = self.services, self.services.coordinator
+        if not c.holdoffs.given_up:
+            return []
+        return objects_left(sv, lambda i, takers: i not in c.held_down and c.left_by_all(i, takers))  # held down: _held_down
+
+    def _held_down(self) -> list[str]:
+        """The objects a cup sealed on that would not come up, since the last removal (ground truth names)."""
+        model = self.services.model
+        names = (model.tracks[i].object_name for i in sorted(self.services.coordinator.held_down) if i in model.tracks)
+        return [n for n in names if n is not None]
 
     def _never_seen(self) -> list[str]:
         """The objects still in place that no track ever lay on (ground truth, for the report only): no track's
@@ -390,7 +398,8 @@ class Episode:
         reasons = object_reasons(self.cell, self.pack, objects, removed={n: o.removed for n, o in w.objects.items()},
                                  held=held, end=end, downed=self.downed | self._robots_down(),
                                  in_way_of_down=self.faults.left_to_down() + self.faults.dropped_outside if self.faults is not None else (),
-                                 given_up=self._given_up(), never_seen=self._never_seen())
+                                 given_up=self._given_up(), never_seen=self._never_seen(),
+                                 held_down=self._held_down())
         for o in objects:
             o["reason"] = reasons[o["name"]]
             o["held_by"] = held.get(o["name"])

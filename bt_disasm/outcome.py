@@ -21,7 +21,8 @@ END_TIME_LIMIT = "time limit"
 END_INTERRUPTED = "interrupted"  # Ctrl-C / SIGTERM
 
 # why an object is not in its right bin, most specific first
-REASONS = ("wrong bin", "dropped outside a bin", "held", "no bin", "unreachable", "robot down", "given up", "covered",
+REASONS = ("wrong bin", "dropped outside a bin", "held", "no bin", "unreachable", "robot down", "held down", "given up",
+           "covered",
            "never seen", "stall", "interrupted", "time limit", "tree ended")
 
 EVENTS_KEPT = 5000  # the report keeps the whole event list up to this many, else its tail (and says how many)
@@ -42,17 +43,19 @@ def blockers(pack: PackConfig, name: str, gone: set[str], on: Mapping[str, list[
 def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping], *, removed: Mapping[str, bool],
                    held: Mapping[str, str], end: str, downed: Iterable[str] = (),
                    in_way_of_down: Iterable[str] = (), given_up: Iterable[str] = (),
-                   never_seen: Iterable[str] = ()) -> dict[str, str | None]:
+                   never_seen: Iterable[str] = (), held_down: Iterable[str] = ()) -> dict[str, str | None]:
     """``{object: reason}`` with None for an object in its right bin; ``held`` maps object -> robot holding it,
     ``downed`` the robots that are out of the run (faults), ``in_way_of_down`` the objects the robots still up
     left to downed robots (in their way, out of the others' reach, or dropped outside the tray by a robot going
     down), ``given_up`` the objects every robot that could take them gave up (no way to reach them, again and
-    again: ``CoordinationParams.give_up_tries``), ``never_seen`` the objects left uncovered that no track ever lay on
+    again: ``CoordinationParams.give_up_tries``), ``held_down`` those a cup sealed on that would not come up (something
+    nobody has seen holds them down; left by every robot until something is removed), ``never_seen`` the objects left uncovered that no track ever lay on
     (perception never found them: a class or shape it was not trained on), ``end`` one of the END_* values."""
     from .config import reach_report
     from .validation.geometry import resting_on
 
     downed, in_way_of_down, given_up, never_seen = set(downed), set(in_way_of_down), set(given_up), set(never_seen)
+    held_down = set(held_down)
     reach = reach_report(cell, pack, cell.coordination.reach_fraction)
     gone = {n for n, r in removed.items() if r} | set(held)
     on = resting_on(pack)
@@ -73,6 +76,8 @@ def object_reasons(cell: CellConfig, pack: PackConfig, objects: Iterable[Mapping
             out[name] = "unreachable"
         elif all(r in downed for r in reach[name] if cell.has_bin(r, cls)) or name in in_way_of_down:
             out[name] = "robot down"
+        elif name in held_down:
+            out[name] = "held down"
         elif name in given_up:
             out[name] = "given up"
         elif blockers(pack, name, gone, on):

@@ -102,7 +102,8 @@ class Track:
     owner: str | None = None
     misses: int = 0
     cameras: set[str] = field(default_factory=set)
-    # filled by the gripper when it takes the object (the simulator's name, for the report only)
+    # filled by the gripper when it takes the object, or seals on it and it will not come up (the simulator's
+    # name, for the report only)
     object_name: str | None = None
     grasp_tool_yaw: float | None = None  # tool yaw when it was picked: how the object hangs from the cup
     # how tall it is, as far as the model knows when it is lifted: its top above what it lay on (the highest

@@ -42,14 +42,23 @@ class ContactGuard:
     cup: "VacuumGripper"
     above_z: float
     gap_m: float
+    # move until contact: the arm also stops when the face comes this close to any surface (0: not armed). Why: the
+    # descent ends a hover over the *perceived* grasp point; where that lies lower than the face the cup meets (a
+    # bus bar across upright cells, seen as one cell with the cells' height), the cup went on 1.5 mm into it
+    touch_m: float = 0.0
     tripped: tuple[float, float] | None = None  # (time, height of the surface felt)
+    touched: bool = False  # it tripped on contact at or below ``above_z`` (the target's face, met early)
 
     def check(self, world: World) -> None:
         felt = self.cup.face_surface(self.gap_m)
-        if felt is not None and felt > self.above_z:
+        if felt is None:
+            return
+        touched = felt <= self.above_z and world.link_pose(self.robot, "tool_link")[0][2] - felt <= self.touch_m
+        if felt > self.above_z or touched:
             r = world.robots[self.robot]
             r.controller.truncate(world.time, r.q)
             self.tripped = (world.time, felt)
+            self.touched = touched
             world.guards.pop(self.robot, None)
 
 
@@ -61,6 +70,7 @@ class VacuumGripper:
         self._cup = r.links["tool_body"]
         self.faults = None  # a bt_disasm.faults.FaultInjector, asked on every grasp (None: no faults)
         self.seal_failed = False  # the last attach felt the object but the vacuum did not seal (a fault)
+        self.held_fast = False  # the last attach sealed on the object but it would not come up: something holds it down
 
     @property
     def held(self) -> str | None:
@@ -103,9 +113,9 @@ class VacuumGripper:
                 best = z if best is None else max(best, z)
         return best
 
-    def guard(self, above_z: float, gap_m: float) -> ContactGuard:
+    def guard(self, above_z: float, gap_m: float, touch_m: float = 0.0) -> ContactGuard:
         """Arm a guarded approach (see ContactGuard); it disarms itself when it trips."""
-        g = ContactGuard(self.robot, self, above_z, gap_m)
+        g = ContactGuard(self.robot, self, above_z, gap_m, touch_m)
         self.world.guards[self.robot] = g
         return g
 
@@ -115,8 +125,11 @@ class VacuumGripper:
     def attach(self, name: str) -> bool:
         """Attach ``name`` if the cup senses it. The object's current pose relative to the tool is kept."""
         w = self.world
-        self.seal_failed = False
-        if self.held is not None or self.sense() != name or w.is_fastened(name):
+        self.seal_failed = self.held_fast = False
+        if self.held is not None or self.sense() != name:
+            return False
+        if w.is_fastened(name):  # a screw still in it, or something on it: the lift would tear at it
+            self.held_fast = True
             return False
         if self.faults is not None and self.faults.grasp_fails(self.robot, name, w.time):
             self.seal_failed = True

@@ -48,6 +48,8 @@ class CoordinationParams:
     hover_m: float = 0.002  # the grasp stops this far above the perceived surface: the cup seals without pressing
     guard_gap_m: float = 0.005  # a guarded approach stops when the cup's face is this close to a surface ...
     unseen_margin_m: float = 0.006  # ... that lies this much above the target's perceived top (an unseen object)
+    touch_m: float = 0.001  # the descent also stops when the face comes this close to any surface (move until contact);
+    # under hover_m, so a face where perception put it is not met early
     drop_fit_m: float = 0.06  # an object this much narrower than its bin both ways may be dropped a quarter turn round
     clear_margin_m: float = 0.1  # ClearOfPack: added to the tray's footprint
     clear_height_m: float = 0.3  # ClearOfPack: above the tray's top

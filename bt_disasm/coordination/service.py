@@ -42,6 +42,7 @@ class Coordinator:
     down: set[str] = field(default_factory=set)  # robots stopped for good (an injected fault): they cannot yield
     fixed: set[str] = field(default_factory=set)  # down robots that stand still and wait on nobody: obstacles for now
     failed_at: dict[str, bytes] = field(default_factory=dict)  # robot -> the start from which it last failed to reach a target
+    held_down: set[int] = field(default_factory=set)  # tracks a cup sealed on that would not come up, until something is removed
     _removed: int = 0  # objects removed at the last update (a change ends the targets given up)
 
     def __post_init__(self) -> None:
@@ -93,6 +94,15 @@ class Coordinator:
                 return
         secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
         self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked)
+
+    def held_fast(self, track_id: int, now: float) -> None:
+        """A cup sealed on the track's object and it would not come up: something holds it down that no robot has
+        seen (a screw read as part of it, say). Every robot leaves it until something is removed; retrying sooner
+        would fail the same way, and each look that finds it again would start the loop over."""
+        self.history.append((now, f"every robot leaves #{track_id} until something is removed: it is held down"))
+        self.held_down.add(track_id)
+        for r in self.robots:
+            self.holdoffs.give_up(r, track_id)
 
     def failed_from(self, robot: str, start: bytes) -> None:
         """``robot`` found no way to a target from ``start`` (its configuration, as bytes), no robot in the way."""
@@ -155,6 +165,7 @@ class Coordinator:
         settled = {r for r, t in self.rest_since.items() if now - t >= p.yield_after_s}
         if removed != self._removed:
             self._removed = removed
+            self.held_down.clear()
             if self.holdoffs.scene_changed():
                 said.append("something was removed: the targets given up are tried again")
         moving_down = self.down - at_rest

@@ -1,6 +1,7 @@
 """VacuumGrasp recovery: a grasp at a track where nothing is (a stale or phantom detection) feels no contact,
 backs out the way it came, and marks the track lost, so no robot tries it again and the next look can make a
-fresh track if something is there after all."""
+fresh track if something is there after all. A grasp on an object still screwed down (a screw perception missed)
+seals and stays down: that track is right, so it is kept, and every robot leaves it until something is removed."""
 
 import numpy as np
 
@@ -38,4 +39,38 @@ def test_a_grasp_that_feels_nothing_backs_out_and_marks_the_track_lost(tmp_path)
     assert ep.services.grippers["ur10_1"].held is None
     # back at the pregrasp height it started the approach from, not left hovering at the phantom's face
     assert abs(tool[2] - (point[2] + ep.cell.approach_height_m)) < 0.01
+    assert report["collisions"] == 0
+
+
+HELD_PACK = """
+name: one_screwed_cable
+origin: [0, 0, 0]
+classes: [battery_top, screw, cable, plate, battery_module, leaf_cell]
+tray: {outer: [0.5, 0.4, 0.12], wall: 0.01, floor: 0.01}
+objects:
+  - {name: Module, class: battery_module, size: [0.2, 0.14, 0.04], xyz: [0, 0, 0.03], mass: 1.0}
+  - {name: Cable, class: cable, size: [0.16, 0.03, 0.008], xyz: [0, 0, 0.054], mass: 0.05, covers: [Module]}
+  - {name: Screw, class: screw, shape: cylinder, size: [0.009, 0.012], xyz: [0.06, 0, 0.064], mass: 0.02, holds: [Cable]}
+"""
+
+
+def test_a_grasp_on_an_object_held_down_backs_out_keeps_the_track_and_every_robot_leaves_it(tmp_path):
+    tree, pack = tmp_path / "held.yaml", tmp_path / "pack.yaml"
+    tree.write_text(TREE)
+    pack.write_text(HELD_PACK)
+    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", pack=str(pack), perception="oracle", seed=0, time_limit_s=20.0))
+    try:
+        # the cable where it is, seen without its screw: the cup seals on it away from the screw
+        point = np.array([-0.03, 0.0, 0.058])
+        ep.services.model.tracks[99] = Track(99, "cable", point, (0.0, 0.0, 0.16, 0.03, 0.0), 0.058, 0.9, 0.0, 0.0)
+        report = ep.run()
+    finally:
+        ep.close()
+    assert report["status"] == "FAILURE"
+    assert any("would not come up" in text for _, _, text in report["events"])
+    assert not any("no contact" in text for _, _, text in report["events"])
+    assert ep.services.model.tracks[99].state != TrackState.LOST  # it is there: not a phantom
+    assert ep.services.coordinator.left_by_all(99, ["ur10_1", "ur10_2"])
+    assert ep.services.grippers["ur10_1"].held is None
+    assert {o["name"]: o["reason"] for o in report["objects"]}["Cable"] == "held down"
     assert report["collisions"] == 0

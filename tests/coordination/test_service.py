@@ -161,6 +161,20 @@ def test_a_target_every_robot_keeps_failing_to_reach_from_home_is_left_until_som
     assert not co.holdoffs.tries
 
 
+def test_an_object_held_down_is_left_by_every_robot_at_once_until_something_is_removed():
+    """Upright cells under a bus bar whose screws perception read as part of the bar: the cup sealed on the
+    bar and it stayed down. Every look found it again as a new track and both robots came down on it every
+    3 s until the watchdog. One try says it for all: it is held down whoever pulls."""
+    co = Coordinator(CoordinationParams(), ROBOTS)
+    co.held_fast(5, 6.5)
+    assert co.left_by_all(5, list(ROBOTS)) and co.held_down == {5}
+    assert not co.left_by_all(6, list(ROBOTS))
+    co.update(7.0, set(ROBOTS), set(ROBOTS), 0)
+    assert co.left_by_all(5, list(ROBOTS))
+    co.update(8.0, set(ROBOTS), set(ROBOTS), 1)  # a screw came out: the bar may come up now
+    assert not co.left_by_all(5, list(ROBOTS)) and not co.held_down
+
+
 def test_a_robot_may_not_wait_where_it_has_just_failed_to_reach_a_target():
     co = Coordinator(CoordinationParams(), ROBOTS)
     here, home = b"at the bin", b"home"

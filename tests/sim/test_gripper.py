@@ -157,6 +157,48 @@ def test_a_guard_lets_the_cup_come_down_on_the_surface_it_expects(world):
     assert g.sense() == "Screw_1"
 
 
+def test_a_guard_with_touch_stops_the_cup_on_a_face_higher_than_the_descent_aims(world):
+    """Move until contact: a descent aimed 3 mm into a cable (perception put its face that much low) stops with
+    the face within ``touch_m`` of the cable, short of going into it, and says it touched (not an unseen object:
+    the cable is below ``above_z``)."""
+    import pybullet as p
+
+    w = world
+    _without_cover(w)
+    r = w.robots["ur10_1"]
+    g = VacuumGripper(w, "ur10_1")
+    cable, cable_top = _top(w, "Cable_1")  # its screws are 7 cm either side of its centre
+    aim = np.array([cable[0], cable[1], cable_top - 0.001])
+    _move_tool(w, "ur10_1", aim + [0, 0, 0.06])
+    q0 = r.q.copy()
+    q_down = r.kin.ik_tool_candidates(pose_matrix(aim, tool_down_rotation(0.0)), r.q, np.full(6, -2 * np.pi), np.full(6, 2 * np.pi))[0]
+    seg = r.controller.commit(w.time, _Line(q0, q_down, 1.0), "approach")
+    guard = g.guard(above_z=cable_top - 0.003 + 0.006, gap_m=0.005, touch_m=0.001)
+    for _ in range(40):
+        w.step(1 / 30)
+    assert guard.tripped is not None and guard.touched and seg.aborted
+    face_z = w.link_pose("ur10_1", "tool_link")[0][2]
+    assert cable_top - 0.0005 < face_z <= cable_top + 0.001 + 1e-4
+    assert g.sense() == "Cable_1"
+    assert not p.getContactPoints(r.body, w.objects["Cable_1"].body, physicsClientId=w.client)
+
+
+def test_a_cup_on_an_object_still_screwed_down_says_it_is_held_fast(world):
+    """The cup seals on a cable whose screws are in: attach refuses it and says why (``held_fast``), so the grasp
+    does not take it for a phantom; once the screws are out, the same cable comes up."""
+    w = world
+    _without_cover(w)
+    g = VacuumGripper(w, "ur10_1")
+    pos, top = _top(w, "Cable_1")
+    _move_tool(w, "ur10_1", np.array([pos[0], pos[1], top + 0.002]))
+    assert w.is_fastened("Cable_1") and g.sense() == "Cable_1"
+    assert not g.attach("Cable_1") and g.held_fast and g.held is None
+    for holder in [o.spec.name for o in w.objects.values() if "Cable_1" in o.spec.holds]:
+        w.objects[holder].removed = True  # taken out
+    _move_tool(w, "ur10_1", np.array([pos[0], pos[1], top + 0.002]))
+    assert g.attach("Cable_1") and not g.held_fast
+
+
 def test_a_release_with_clearance_starts_the_object_clear_of_the_cup_and_at_rest(world):
     """Drop releases with RELEASE_CLEAR_M: a carried object sits within the cup's contact margin, where Bullet
     can keep contacts on both sides of the face and hold it under the cup (a cable hung on a cup over its bin
