@@ -75,6 +75,7 @@ def _run(args: argparse.Namespace) -> int:
         planner=args.planner,
         seed=args.seed,
         perception=args.perception,
+        weights=args.weights,
         velocity_scaling=args.velocity_scaling,
         acceleration_scaling=args.acceleration_scaling,
         time_limit_s=args.time_limit,
@@ -203,6 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--planner", default=None, help="OMPL planner by name (RRT, RRTConnect, RRTstar, PRM, BITstar, ...)")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--perception", choices=["oracle", "learned"], default=None, help="oracle (segmentation buffer) or learned (the shipped torch model); default: the cell's")
+    run.add_argument("--weights", default=None, metavar="FILE.pt", help="learned perception's weights (bt-disasm perception train --out); default: the cell's perception_weights, else the shipped ones")
     run.add_argument("--velocity-scaling", type=float, default=None)
     run.add_argument("--acceleration-scaling", type=float, default=None)
     run.add_argument("--time-limit", type=float, default=1200.0, help="sim-time limit in seconds")

@@ -87,6 +87,10 @@ class CellConfig:
     acceleration_rad_s2: float = 2.5  # per joint, before scaling (URScript movej default is 1.4)
     safety_distance_m: float = 0.03
     perception: str = "learned"
+    # learned perception's weights (None: the shipped ones); a path in the cell file is relative to the file. Why:
+    # a pack unlike the training packs wants weights fine-tuned on it (docs/perception.md), and a run must be able
+    # to use them without overwriting the shipped ones
+    perception_weights: Path | None = None
     planner: str = "RRTConnect"
     approach_height_m: float = 0.10
     lift_height_m: float = 0.12
@@ -257,6 +261,14 @@ def load_cell(value: str | Path) -> CellConfig:
     return load_cell_checked(value)
 
 
+def _beside(path: Path, value: str | None) -> Path | None:
+    """``value`` (a path written in the file at ``path``) relative to that file's folder; None stays None."""
+    if value is None:
+        return None
+    p = Path(value).expanduser()
+    return p if p.is_absolute() else path.parent / p
+
+
 def cell_from_data(data: Any, path: Path) -> CellConfig:
     """A cell from its YAML mapping (already validated, or the type errors are raised one at a time)."""
     r = _Reader(path, data)
@@ -324,6 +336,7 @@ def cell_from_data(data: Any, path: Path) -> CellConfig:
         acceleration_rad_s2=float(r.get("acceleration_rad_s2", 2.5, num)),
         safety_distance_m=float(r.get("safety_distance_m", 0.03, num)),
         perception=r.get("perception", "learned", str),
+        perception_weights=_beside(path, r.get("perception_weights", None, str)),
         planner=r.get("planner", "RRTConnect", str),
         approach_height_m=float(r.get("approach_height_m", 0.10, num)),
         lift_height_m=float(r.get("lift_height_m", 0.12, num)),

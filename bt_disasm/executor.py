@@ -44,6 +44,7 @@ class RunOptions:
     planner: str | None = None
     seed: int = 0
     perception: str | None = None
+    weights: str | None = None  # learned perception's weights (None: the cell's perception_weights, else the shipped ones)
     velocity_scaling: float | None = None
     acceleration_scaling: float | None = None
     time_limit_s: float = 1200.0
@@ -85,6 +86,8 @@ class Episode:
         self.tree_file = resolve_named(opts.tree, "trees")
         if opts.perception:
             self.cell = dataclasses.replace(self.cell, perception=opts.perception)
+        weights = opts.weights or self.cell.perception_weights
+        self.weights = str(Path(weights).resolve()) if weights is not None and self.cell.perception == "learned" else None
         if self.cell.perception not in ("oracle", "learned"):
             raise ValueError(f"perception '{self.cell.perception}' is unknown (available: oracle, learned)")
         py_trees.blackboard.Blackboard.clear()
@@ -142,7 +145,7 @@ class Episode:
         if self.cell.perception == "learned":
             from .perception.lazy import LazyLearnedPerception
 
-            perception = LazyLearnedPerception(robot_bodies=robot_bodies, threads=1)  # torch at the first look
+            perception = LazyLearnedPerception(robot_bodies=robot_bodies, threads=1, weights=self.weights)  # torch at the first look
         else:
             perception = OraclePerception({o.body: o.spec.object_class for o in w.objects.values()}, robot_bodies)
         self.services = Services(
@@ -412,6 +415,7 @@ class Episode:
             "planner": self.planner,
             "seed": self.opts.seed,
             "perception": self.cell.perception,
+            "perception_weights": self.weights,  # None: the shipped weights (or oracle perception)
             "velocity_scaling": self.services.motion.opts.velocity_scaling,
             "acceleration_scaling": self.services.motion.opts.acceleration_scaling,
             "status": "INTERRUPTED" if end == "interrupted" else status,

@@ -73,7 +73,14 @@ def load_cell_checked(value: str | Path) -> CellConfig:
         raise InputError(src.errors)
     cell = cell_from_data(src.data, path)
     cell = _with_source(cell, src)
-    errors = _diagnostics(geometry.cell_problems(cell), {"cell": src}, {"cell": str(path)})
+    problems = geometry.cell_problems(cell)
+    if cell.perception_weights is not None:
+        from .options import weights_problem
+
+        why = weights_problem(cell.perception_weights)
+        if why:
+            problems.append(geometry.Problem("cell", ("perception_weights",), why, "a path relative to the cell file, written by bt-disasm perception train --out"))
+    errors = _diagnostics(problems, {"cell": src}, {"cell": str(path)})
     if errors:
         raise InputError(errors)
     return cell

@@ -37,11 +37,27 @@ def option_problems(opts: RunOptions) -> list[str]:
         _range("--stall-after", opts.stall_s, lo=0, note=" (sim seconds)"),
     ]
     msgs = [m for m in out if m]
+    if opts.weights is not None:
+        problem = weights_problem(Path(opts.weights))
+        if problem:
+            msgs.append(f"--weights: {problem}")
+        elif opts.perception == "oracle":
+            msgs.append("--weights is for learned perception, not with --perception oracle")
     if opts.rrd is not None:
         problem = output_problem(Path(opts.rrd), "--rrd", ".rrd")
         if problem:
             msgs.append(problem)
     return msgs
+
+
+def weights_problem(path: Path) -> str | None:
+    """Why ``path`` is not a weights file learned perception can load (None: it is one). Checked before a run
+    builds anything: the network is loaded only at the first look."""
+    if not path.is_file():
+        return f"no weights file at {path}"
+    if path.suffix != ".pt":
+        return f"{path} is not a .pt weights file"
+    return None
 
 
 def output_problem(path: Path, option: str, suffix: str = ".json") -> str | None:

@@ -16,7 +16,7 @@ from ..treefile.diagnostics import did_you_mean
 from .source import Path_, Source
 
 CELL_KEYS = ("name", "robots", "bins", "camera", "table_size", "physics_hz", "tick_hz", "velocity_scaling",
-             "acceleration_scaling", "acceleration_rad_s2", "safety_distance_m", "perception", "planner",
+             "acceleration_scaling", "acceleration_rad_s2", "safety_distance_m", "perception", "perception_weights", "planner",
              "approach_height_m", "lift_height_m", "drop_clearance_m", "coordination", "faults")
 ROBOT_KEYS = ("name", "base_xyz", "base_yaw_deg", "home_q", "color", "park_q")
 BIN_KEYS = ("name", "class", "robot", "center", "size")
@@ -233,6 +233,8 @@ def check_cell(src: Source) -> None:
             c.number((k,), top[k], gt=0, le=2, unit="m")
     if "perception" in top:
         c.string(("perception",), top["perception"], PERCEPTIONS)
+    if "perception_weights" in top:
+        c.string(("perception_weights",), top["perception_weights"], hint="a weights file written by bt-disasm perception train")
     if "planner" in top:
         from ..planning.ompl_planner import available_planners
 

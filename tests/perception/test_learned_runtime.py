@@ -89,3 +89,33 @@ def test_an_episode_looks_with_the_learned_model_without_importing_torch():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.split()[-3:] == ["True", "onnx", "False"]
+
+
+def test_a_cell_file_names_the_weights_an_episode_looks_with(tmp_path):
+    """Weights fine-tuned on a user's pack (docs/perception.md) are used by a run without overwriting the shipped
+    ones: ``perception_weights`` in the cell file (relative to it), or ``--weights``, which wins. The copy here is
+    the shipped weights with their graph, record and constants, so the detections are the shipped ones too."""
+    from bt_disasm.executor import Episode, RunOptions
+    from bt_disasm.perception.learned.infer import postprocess_path
+
+    models = tmp_path / "models"
+    models.mkdir()
+    for src in (WEIGHTS, WEIGHTS.with_suffix(".json"), onnx_path(WEIGHTS), postprocess_path(WEIGHTS)):
+        shutil.copy(src, models / src.name.replace("segnet_rgbd", "mine"))
+    cell = tmp_path / "cell.yaml"
+    cell.write_text("perception_weights: models/mine.pt\n" + asset_path("cells/ur10_x2.yaml").read_text())
+    reports = {}
+    for name, opts in {"shipped": RunOptions(time_limit_s=4.0), "cell": RunOptions(cell=str(cell), time_limit_s=4.0),
+                       "option": RunOptions(cell=str(cell), weights=str(WEIGHTS), time_limit_s=4.0)}.items():
+        ep = Episode(opts)
+        try:
+            reports[name] = ep.run()
+            perc = ep.services.perception
+            assert perc.loaded and perc.real().backend == "onnx"
+            assert perc.real().weights_path.resolve() == (models / "mine.pt" if name == "cell" else WEIGHTS).resolve()
+        finally:
+            ep.close()
+    assert reports["cell"]["perception_weights"] == str((models / "mine.pt").resolve())
+    assert reports["shipped"]["perception_weights"] is None
+    assert reports["option"]["perception_weights"] == str(WEIGHTS.resolve())
+    assert reports["cell"]["tracks"] == reports["shipped"]["tracks"]

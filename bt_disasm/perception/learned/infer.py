@@ -422,6 +422,7 @@ class LearnedPerception:
         wpath = Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS)
         if not wpath.is_file():
             raise FileNotFoundError(f"no model weights at {wpath}; train them with: bt-disasm perception train")
+        self.weights_path = wpath
         self.robot_bodies = set(robot_bodies)
         self.score_threshold = score_threshold
         self.record = load_record(wpath)
