@@ -41,17 +41,18 @@ CONFIGS = (
 
 
 DEFAULT_PACK = "nissan_env200"
+DEFAULT_OUT = "runs/bench.json"
 
 
 def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: str | None = None, pack: str = DEFAULT_PACK,
-         charge_compute: bool = False) -> dict:
+         charge_compute: bool = False, weights: str | None = None) -> dict:
     from .executor import RunOptions, run_episode
 
     t0 = time.perf_counter()
     r = run_episode(
         RunOptions(
             tree=cfg.tree, cell=cfg.cell, pack=pack, seed=seed, velocity_scaling=speed, planner=planner, perception=perception, time_limit_s=3000.0,
-            charge_compute=charge_compute,
+            charge_compute=charge_compute, weights=weights,
             faults=cfg.faults,
         )
     )
@@ -69,6 +70,7 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "removed": r["removed"],
         "in_correct_bin": r["in_correct_bin"],
         "perception": r["perception"],
+        "perception_weights": r.get("perception_weights"),
         "total": r["total"],
         "collisions": r["collisions"],
         "protective_stops": r["protective_stops"],
@@ -118,9 +120,10 @@ def run_bench(
     planners: list[str | None] | None = None,
     charge_compute: tuple[bool, ...] = (False,),
     tasks: list[tuple] | None = None,
+    weights: str | None = None,
 ) -> list[dict]:
     """Every (speed, pack, configuration, seed, planner, charge) episode on ``engine``, or the given ``tasks``
-    (tuples of ``_one``'s arguments: config, seed, speed, planner, perception, pack, charge); in task order."""
+    (tuples of ``_one``'s arguments: config, seed, speed, planner, perception, pack, charge[, weights]); in task order."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from .engines import run_tasks
@@ -128,7 +131,7 @@ def run_bench(
     console = console or Console(stderr=True)
     planners = planners or [planner]
     if tasks is None:
-        tasks = [(c, s, v, pl, perception, pk, cc) for v in speeds for pk in packs for c in configs for s in seeds for pl in planners for cc in charge_compute]
+        tasks = [(c, s, v, pl, perception, pk, cc, weights) for v in speeds for pk in packs for c in configs for s in seeds for pl in planners for cc in charge_compute]
     columns = (TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(), TextColumn("{task.fields[last]}"))
     with Progress(*columns, console=console) as progress:
         bar = progress.add_task("episodes", total=len(tasks), last="")
@@ -331,7 +334,8 @@ def _cmd(args) -> int:
         return 2
     try:
         results = run_bench(seeds, speeds, args.jobs, args.planner, configs, perception=args.perception, packs=packs, engine=args.engine,
-                            address=args.address, charge_compute=(False, True) if args.charge_compute else (False,))
+                            address=args.address, charge_compute=(False, True) if args.charge_compute else (False,),
+                            weights=args.weights)
     except EngineError as e:
         err.print(f"error: {e}", style="red", markup=False)
         return 2
@@ -350,7 +354,7 @@ def _cmd(args) -> int:
         doc["summary_compute_charged"] = summarize(charged)
         console.print("with measured planning and perception charged to the clock (--charge-compute):")
         print_summary(doc["summary_compute_charged"], console, len(packs))
-    out = Path(args.out or "runs/bench.json")
+    out = Path(args.out or DEFAULT_OUT)
     out.parent.mkdir(parents=True, exist_ok=True)
     pictures = write_pictures(results, summary, out)
     for r in results + charged:  # the spans of the drawn episodes are in their pictures; the rest would bloat the JSON
@@ -368,7 +372,7 @@ def _check_inputs(args, packs: list[str], configs) -> list[str]:
     from .validation.options import output_problem
 
     out: list[str] = []
-    problem = output_problem(Path(args.out), "--out")
+    problem = output_problem(Path(args.out or DEFAULT_OUT), "--out")
     if problem:
         out.append(f"error: {problem}")
     if args.planner is not None:
@@ -376,6 +380,12 @@ def _check_inputs(args, packs: list[str], configs) -> list[str]:
 
         if args.planner not in available_planners():
             out.append(f"error: --planner {args.planner}: unknown (available: {', '.join(available_planners())})")
+    if args.weights is not None:
+        from .validation.options import weights_problem
+
+        problem = weights_problem(Path(args.weights))
+        if problem or args.perception == "oracle":
+            out.append(f"error: --weights: {problem or 'it is for learned perception, not with --perception oracle'}")
     cells = [load_cell_checked(c) for c in sorted({c.cell for c in configs})]
     for name in packs:
         try:
@@ -419,6 +429,7 @@ def register(sub) -> None:
     b.add_argument("--jobs", type=int, default=2, help="episodes in parallel")
     b.add_argument("--planner", default=None)
     b.add_argument("--perception", choices=("oracle", "learned"), default=None, help="for every run (default: each cell's own)")
+    b.add_argument("--weights", default=None, metavar="FILE.pt", help="learned perception's weights for every run (default: each cell's)")
     b.add_argument("--robots", default="", help="robot counts to run, e.g. 1,2 (default: 1,2,3,4)")
     b.add_argument("--out", default=None, help="results JSON (default runs/bench.json; with --paper a folder, default runs/paper)")
     b.add_argument("--paper", action="store_true",

@@ -1,4 +1,5 @@
-"""The bench's summary: ratios taken pack by pack, and the speed-up the packs leave room for (no simulator)."""
+"""The bench: its summary (ratios taken pack by pack, the speed-up the packs leave room for; no simulator) and its
+input checks before the first episode."""
 
 from __future__ import annotations
 
@@ -39,3 +40,14 @@ def test_summary_takes_speedups_and_bounds_pack_by_pack():
     assert two["speedup_vs_1_robot"] == pytest.approx((100 / 55 + 40 / 25) / 2)
     assert two["speedup_bound"] == pytest.approx((100 / 51 + 40 / 21) / 2)
     assert two["speedup_vs_1_robot"] <= two["speedup_bound"]
+
+
+def test_bench_inputs_are_checked_before_the_first_episode_without_an_out_path(capsys, tmp_path):
+    """Every problem at once, exit 2, no traceback. Without --out the check itself raised a TypeError (the
+    default path was filled in only later), so any bench without --out ended in a traceback."""
+    from bt_disasm.cli import main
+
+    assert main(["bench", "--robots", "1", "--packs", "generated:100", "--planner", "Nope", "--weights", str(tmp_path / "no.pt")]) == 2
+    err = capsys.readouterr().err
+    assert "--planner Nope: unknown" in err and f"--weights: no weights file at {tmp_path / 'no.pt'}" in err
+    assert "Traceback" not in err
