@@ -39,6 +39,7 @@ import rerun as rr
 
 from .blueprint import make_blueprint
 from .frames import CameraFrame, Detection2D, Geometry
+from .inuse import hold, in_use, partial_path
 
 __all__ = ["CameraFrame", "Detection2D", "Geometry", "Recorder", "label_color"]
 
@@ -236,7 +237,7 @@ class Recorder:
     ) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.partial_path = self.path.with_name(self.path.name + ".part")
+        self.partial_path = partial_path(self.path)
         self.robots = {r: list(links) for r, links in robots.items()}
         self.cameras = list(cameras)
         self.flush_every = max(1, int(flush_every))
@@ -248,9 +249,12 @@ class Recorder:
 
         self.rec = rr.RecordingStream(application_id, recording_id=recording_id)
         self.blueprint = make_blueprint(self.robots, self.cameras, **(blueprint_kwargs or {}))
-        if self.partial_path.exists():
+        if in_use(self.path):
+            raise FileExistsError(f"another run is recording to {self.path} now (it holds {self.partial_path})")
+        if self.partial_path.exists():  # an interrupted run's
             self.partial_path.unlink()
         self.rec.save(self.partial_path)
+        self._lock = hold(self.partial_path)  # another run given the same path is refused while this one writes
         try:
             self.rec.send_recording_name(self.path.stem)
             # Sent first so that even an interrupted (.part) file opens on the intended layout.
@@ -258,6 +262,7 @@ class Recorder:
             self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         except BaseException:
             self.rec.disconnect()
+            self._release()
             self.partial_path.unlink(missing_ok=True)
             raise
 
@@ -306,7 +311,15 @@ class Recorder:
         self.flush()
         self.rec.flush()
         self.rec.disconnect()
-        os.replace(self.partial_path, self.path)
+        try:
+            os.replace(self.partial_path, self.path)
+        finally:
+            self._release()
+
+    def _release(self) -> None:
+        if self._lock is not None:
+            self._lock.close()
+            self._lock = None
 
     def flush(self) -> None:
         """Writes all buffered rows now (done automatically every ``flush_every`` ticks and at close)."""

@@ -47,6 +47,12 @@ def option_problems(opts: RunOptions) -> list[str]:
         problem = output_problem(Path(opts.rrd), "--rrd", ".rrd")
         if problem:
             msgs.append(problem)
+        else:
+            from ..recording.inuse import in_use, partial_path
+
+            if in_use(Path(opts.rrd)):
+                msgs.append(f"--rrd {opts.rrd}: another run is recording to it now (it holds {partial_path(Path(opts.rrd))}); "
+                            f"give this run another --rrd, or --no-rrd")
     return msgs
 
 

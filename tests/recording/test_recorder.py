@@ -360,3 +360,27 @@ def test_odd_names_are_escaped(tmp_path):
         rec.log_object_poses(0, 0.0, ["Screw 1"], np.zeros((1, 3)), np.array([[0, 0, 0, 1.0]]))
     assert column(chunks(path, "/tree/ur10_1/Pick\\ Screw\\?"), "StateChange:state") == [["RUNNING"]]
     assert column(chunks(path, "/world/objects/Screw\\ 1"), "Transform3D:translation")
+
+
+def test_a_second_recorder_to_the_same_path_is_refused_while_the_first_writes(tmp_path):
+    """Two runs on the default runs/latest.rrd at once: the second deleted the first's .part while it was being
+    written, and the first ended with "the recording could not be closed". Now the second is refused before it
+    starts (the run's option check says so too), the first keeps its file, and once it is closed the path is free.
+    A .part nobody holds (an interrupted run's) is replaced as before."""
+    from bt_disasm.executor import RunOptions
+    from bt_disasm.validation.options import option_problems
+
+    path = tmp_path / "same.rrd"
+    first = Recorder(path, recording_id="a", robots={}, cameras=[])
+    with pytest.raises(FileExistsError, match="another run is recording"):
+        Recorder(path, recording_id="b", robots={}, cameras=[])
+    assert any("another run is recording to it now" in m for m in option_problems(RunOptions(rrd=path)))
+    assert not option_problems(RunOptions(rrd=tmp_path / "other.rrd"))
+    first.close()
+    assert path.exists() and not path.with_name("same.rrd.part").exists()
+    assert not option_problems(RunOptions(rrd=path))
+    path.with_name("same.rrd.part").write_bytes(b"left by an interrupted run")
+    with Recorder(path, recording_id="c", robots={}, cameras=[]):
+        pass
+    (entry,) = RrdReader(path).recordings()
+    assert entry.recording_id == "c"
