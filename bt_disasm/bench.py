@@ -369,7 +369,7 @@ def _cmd(args) -> int:
 def _check_inputs(args, packs: list[str], configs) -> list[str]:
     """Every pack in every cell the bench will use, the planner and the output path: all problems at once."""
     from .validation import InputError, check_together, load_cell_checked, load_pack_checked
-    from .validation.options import output_problem
+    from .validation.options import output_problem, weights_option_problem
 
     out: list[str] = []
     problem = output_problem(Path(args.out or DEFAULT_OUT), "--out")
@@ -380,12 +380,9 @@ def _check_inputs(args, packs: list[str], configs) -> list[str]:
 
         if args.planner not in available_planners():
             out.append(f"error: --planner {args.planner}: unknown (available: {', '.join(available_planners())})")
-    if args.weights is not None:
-        from .validation.options import weights_problem
-
-        problem = weights_problem(Path(args.weights))
-        if problem or args.perception == "oracle":
-            out.append(f"error: --weights: {problem or 'it is for learned perception, not with --perception oracle'}")
+    problem = weights_option_problem(args.weights, args.perception)
+    if problem:
+        out.append(f"error: {problem}")
     cells = [load_cell_checked(c) for c in sorted({c.cell for c in configs})]
     for name in packs:
         try:

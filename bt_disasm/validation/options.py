@@ -37,12 +37,9 @@ def option_problems(opts: RunOptions) -> list[str]:
         _range("--stall-after", opts.stall_s, lo=0, note=" (sim seconds)"),
     ]
     msgs = [m for m in out if m]
-    if opts.weights is not None:
-        problem = weights_problem(Path(opts.weights))
-        if problem:
-            msgs.append(f"--weights: {problem}")
-        elif opts.perception == "oracle":
-            msgs.append("--weights is for learned perception, not with --perception oracle")
+    problem = weights_option_problem(opts.weights, opts.perception)
+    if problem:
+        msgs.append(problem)
     if opts.rrd is not None:
         problem = output_problem(Path(opts.rrd), "--rrd", ".rrd")
         if problem:
@@ -64,6 +61,16 @@ def weights_problem(path: Path) -> str | None:
     if path.suffix != ".pt":
         return f"{path} is not a .pt weights file"
     return None
+
+
+def weights_option_problem(weights: str | None, perception: str | None) -> str | None:
+    """What is wrong with a ``--weights`` option (run, bench) given with ``--perception`` (None: nothing)."""
+    if weights is None:
+        return None
+    problem = weights_problem(Path(weights))
+    if problem is None and perception == "oracle":
+        problem = "it is for learned perception, not with --perception oracle"
+    return f"--weights: {problem}" if problem else None
 
 
 def output_problem(path: Path, option: str, suffix: str = ".json") -> str | None:
