@@ -193,9 +193,11 @@ def drop_spot(b, long_m: float, short_m: float, earlier: list[tuple[float, ...]]
     while True:
         under = [np.all(np.abs(pts - s) <= half, axis=1) if len(pts) else np.zeros(0, bool) for s in spots]
         best = min(range(len(spots)), key=lambda k: (int(np.count_nonzero(under[k])), round(float(np.linalg.norm(spots[k] - centre)), 6), k))
+        if float(heights[under[best]].sum()) + height_m <= b.size[2]:
+            return spots[best], True
         per_side += 1
         finer = drop_spots(b, long_m, short_m, per_side)
-        if float(heights[under[best]].sum()) + height_m <= b.size[2] or len(finer) == len(spots):
+        if len(finer) == len(spots):  # no finer grid fits: the lowest pile it is
             return spots[best], True
         spots = finer
 
