@@ -29,6 +29,19 @@ def test_the_wide_tray_pack_that_deadlocked_two_robots_completes_through_a_yield
     assert any("yields to" in text for _, text in r["yields"])  # the cycle was broken by one robot parking
 
 
+def test_a_users_first_tree_without_a_yield_step_completes_the_wide_tray_through_the_default_guard():
+    # tests/data/user_trees/simple.yaml has no YieldRequested: on this pack both robots waited on each other
+    # from the first tick until the watchdog (0/23). Each robot's subtree now runs under the default yield
+    # guard (bt_disasm.treefile.yieldguard), which parks the robot the coordinator tells to yield.
+    tree = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack=str(DEADLOCK_PACK), perception="oracle", seed=0, time_limit_s=300.0))
+    assert r["status"] == "SUCCESS", r["stall"]
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 23 and r["collisions"] == 0
+    (t, said), *_ = r["yields"]
+    assert t < 2.0 and said.startswith("ur10_2 yields to ur10_1")  # the idle blocker parked at once
+    assert any("run under the default yield guard" in w for w in r["warnings"])
+
+
 def test_no_progress_ends_the_episode_with_a_stall_report(tmp_path):
     tree = tmp_path / "idle.yaml"
     tree.write_text(IDLE_TREE)

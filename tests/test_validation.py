@@ -216,12 +216,19 @@ def test_shipped_cells_see_every_object_from_home():
 
 def test_a_tree_for_several_robots_without_a_yield_node_is_warned_of():
     from bt_disasm.resources import resolve_named
-    from bt_disasm.treefile import parse_tree_file
+    from bt_disasm.treefile import build_tree, parse_tree_file
+    from bt_disasm.treefile.plugins import extended_registry
     from bt_disasm.treefile.validate import tree_warnings
 
     simple = DATA / "user_trees" / "simple.yaml"
     (warning,) = tree_warnings(parse_tree_file(simple, ["ur10_1", "ur10_2"]))
     assert str(warning).startswith(f"{simple}:7:3: warning: no node of this tree obeys the coordinator's order to yield")
+    assert "wait until the watchdog ends the run" in str(warning)
+    doc = parse_tree_file(simple, ["ur10_1", "ur10_2"])
+    build_tree(doc, extended_registry(entry_points=False))  # what a run builds: the default yield guard goes in
+    (warning,) = tree_warnings(doc)
+    assert str(warning).startswith(f"{simple}:7:3: warning: no node of this tree obeys the coordinator's order to yield")
+    assert "the subtrees of ur10_1, ur10_2 run under the default yield guard" in str(warning)
     assert tree_warnings(parse_tree_file(simple, ["ur10_1"])) == []  # one robot blocks nobody
     for shipped in ("disassembly", "paper_alternating"):
         assert tree_warnings(parse_tree_file(resolve_named(shipped, "trees"), ["ur10_1", "ur10_2", "ur10_3"])) == []

@@ -149,8 +149,10 @@ def describe_file(path: str, robots: Sequence[str], root: py_trees.behaviour.Beh
     from bt_disasm.treefile.build import btcpp_root
     from bt_disasm.treefile.catalogue import catalogue, model_element
     from bt_disasm.treefile.parameters import apply_overrides
+    from bt_disasm.treefile.yieldguard import add_yield_guards
 
     doc = parse_tree_file(path, robots, search_paths)
+    add_yield_guards(doc, registry)  # as build_tree does: the guard is part of the tree that runs
     if overrides:
         apply_overrides(doc, overrides)
     exported = btcpp_root(doc)

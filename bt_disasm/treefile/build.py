@@ -22,6 +22,7 @@ from .document import TreeDocument
 from .parameters import apply_overrides
 from .reader import parse_tree_file
 from .validate import tree_keys, validate, with_builtins
+from .yieldguard import add_yield_guards
 
 
 def build_tree(
@@ -32,8 +33,11 @@ def build_tree(
 
     ``registry`` maps tags to PortsMixin classes (or ``functools.partial`` of them), as for py_trees'
     ``parse_behaviour_tree_xml``. ``overrides`` sets tree parameters first (``{"name": "value"}`` for
-    the main tree's ``_ports``, ``{"Tree.name": ...}`` for another tree's; see :mod:`.parameters`).
+    the main tree's ``_ports``, ``{"Tree.name": ...}`` for another tree's; see :mod:`.parameters`). A tree
+    for several robots with no ``YieldRequested`` first gets the default yield guard round each robot's
+    subtree (:mod:`.yieldguard`; ``doc.yield_guarded`` names the robots).
     """
+    add_yield_guards(doc, registry)
     errors = apply_overrides(doc, overrides) if overrides else []
     errors += validate(doc, registry)
     if errors:

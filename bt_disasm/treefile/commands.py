@@ -211,10 +211,13 @@ def _validate(args: argparse.Namespace) -> int:
 # -- show ----------------------------------------------------------------------------------------------
 def export_xml(doc: Any, registry: dict[str, Any], with_model: bool = True) -> str:
     """The document as BT.CPP v4 XML, with a ``<TreeNodesModel>`` of the custom node types it uses (Groot2 and
-    BT.CPP need it for nodes they do not know) and of its trees' port defaults."""
+    BT.CPP need it for nodes they do not know) and of its trees' port defaults. It shows what runs: the default
+    yield guard where the tree gets one (:mod:`.yieldguard`)."""
     from .build import btcpp_root
     from .catalogue import catalogue, model_element, subtree_models
+    from .yieldguard import add_yield_guards
 
+    add_yield_guards(doc, registry)
     root = btcpp_root(doc)
     if with_model:
         used = {e.tag for e in root.iter()}

@@ -74,6 +74,8 @@ class TreeDocument:
     diagnostics: list[Diagnostic] = field(default_factory=list)
     # (tree ID, port) -> the parameters.Override that set it from the command line
     overrides: dict[tuple[str, str], Any] = field(default_factory=dict)
+    # robots whose subtree the loader wrapped in the default yield guard (.yieldguard)
+    yield_guarded: list[str] = field(default_factory=list)
 
     @property
     def main_tree_id(self) -> str | None:

@@ -19,6 +19,7 @@ from .btcpp import AUTOREMAP, BTCPP_BUILTINS, METADATA_ATTRIBUTES, SCRIPT_ATTRIB
 from .builtin_nodes import BUILTIN_NODES
 from .diagnostics import Diagnostic, Location, did_you_mean, sorted_diagnostics
 from .document import MAIN_TREE_ATTR, TreeDocument
+from .yieldguard import YIELD_NODE
 from .nodes import (
     COMPOSITE_ATTRIBUTES,
     PARALLEL_POLICIES,
@@ -509,19 +510,30 @@ class _Validator:
         return self._used_keys[tree_id]
 
 
-YIELD_NODE = "YieldRequested"
-
-
 def tree_warnings(doc: TreeDocument) -> list[Diagnostic]:
     """What may go wrong though the file is valid: a tree for several robots in which no node obeys the
-    coordinator's order to yield (``YieldRequested``). Robots that block each other then wait until the watchdog
-    ends the run (a simple first tree stalled on two of four packs: docs/trees.md, "Getting out of each other's
-    way"). A warning: a tree that never lets its robots block each other needs none."""
-    if len(doc.robots) < 2 or doc.root.find(f".//{YIELD_NODE}") is not None:
+    coordinator's order to yield (``YieldRequested``). The loader wraps each robot's subtree (a ``SubTree`` per
+    robot, as ``PerRobot`` writes) in the default yield guard (:mod:`.yieldguard`), and the warning says so;
+    a robot it found no such subtree for waits until the watchdog ends the run when robots block each other
+    (a simple first tree stalled on the wide tray from the first tick: docs/trees.md, "Getting out of each
+    other's way"). A warning: a tree that never lets its robots block each other needs none."""
+    if len(doc.robots) < 2:
         return []
+    if not doc.yield_guarded and doc.root.find(f".//{YIELD_NODE}") is not None:
+        return []  # the tree decides itself how its robots yield
     main = doc.trees.get(doc.main_tree_id or "")
     loc = doc.location(main) if main is not None else Location(doc.path, 1, 1)
-    return [Diagnostic.at(loc, f"no node of this tree obeys the coordinator's order to yield ({YIELD_NODE}): robots that "
-                               f"block each other ({', '.join(doc.robots)}) wait until the watchdog ends the run",
-                          "start each robot's cycle with the yield_if_asked block of trees/robot_worker.yaml "
-                          "(docs/trees.md, \"Getting out of each other's way\")", severity="warning")]
+    hint = ("start each robot's cycle with the yield_if_asked block of trees/robot_worker.yaml to decide how it "
+            "yields (docs/trees.md, \"Getting out of each other's way\")")
+    out = []
+    if doc.yield_guarded:
+        out.append(Diagnostic.at(loc, f"no node of this tree obeys the coordinator's order to yield ({YIELD_NODE}): the "
+                                      f"subtrees of {', '.join(doc.yield_guarded)} run under the default yield guard (asked to "
+                                      "yield, a robot gives back its claims, parks and waits to be released)", hint,
+                                 severity="warning"))
+    unguarded = [r for r in doc.robots if r not in doc.yield_guarded]
+    if unguarded:
+        out.append(Diagnostic.at(loc, f"no node of this tree obeys the coordinator's order to yield ({YIELD_NODE}): robots "
+                                      f"that block each other ({', '.join(unguarded)}) wait until the watchdog ends the run",
+                                 hint, severity="warning"))
+    return out

@@ -1,7 +1,7 @@
 # A user's first tree: each robot looks, takes the best target, puts it away, goes home; it waits a moment when
 # there is nothing to take, and stops when no work is left. No recovery branch (a failed move leaves its claim
-# behind: RankTargets gives it back when its robot chooses again) and no yield block (`bt-disasm validate` warns:
-# robots that block each other wait until the watchdog ends the run).
+# behind: RankTargets gives it back when its robot chooses again) and no yield block (each robot's subtree runs
+# under the default yield guard, and `bt-disasm validate` says so: docs/trees.md).
 main_tree_to_execute: Main
 trees:
   Main:
