@@ -11,7 +11,7 @@ reactive, in BehaviorTree.CPP's own nodes, so the exported XML (Groot2, BT.CPP) 
         ReactiveSequence  asked  (YieldRequested is checked every tick)
             YieldRequested
             Sequence  park_until_released: ReleaseReservations, PlanMove(goal: park), AwaitRelease
-        SubTree  (the robot's own tree, as written)
+        SubTree  (the robot's own tree, as written: PerRobot's SubTree, or a branch written out for it)
 
 While no order stands the robot's tree runs untouched. An order (given only to a robot at rest with free
 hands) halts it; the robot gives back its claims, parks and waits. When the order ends, its tree starts
@@ -38,7 +38,7 @@ def _node(tag: str, attrs: dict[str, str], children: list[ET.Element] = ()) -> E
     return elem
 
 
-def _guard(subtree: ET.Element, robot: str) -> ET.Element:
+def _guard(subtree: ET.Element, robot: str, name: str) -> ET.Element:
     r = {"robot": robot}
     park = _node("Sequence", {"name": "park_until_released", "memory": "true"}, [
         _node("ReleaseReservations", {"name": "give_back", **r}),
@@ -46,35 +46,60 @@ def _guard(subtree: ET.Element, robot: str) -> ET.Element:
         _node("AwaitRelease", {"name": "parked", **r}),
     ])
     asked = _node("Sequence", {"name": "asked", "memory": "false"}, [_node(YIELD_NODE, {"name": "asked_to_yield", **r}), park])
-    return _node("Selector", {"name": f"{robot}_yield_guard", "memory": "false"}, [asked, subtree])
+    return _node("Selector", {"name": name, "memory": "false"}, [asked, subtree])
+
+
+def _robots(elem: ET.Element, robots: list[str]) -> set[str] | None:
+    """The robots ``elem`` and the nodes under it act for (their literal ``robot`` attributes); None when that
+    cannot be told from the main tree (a ``{key}`` for a robot, or a SubTree that names none)."""
+    out: set[str] = set()
+    for e in elem.iter():
+        value = e.get("robot")
+        if value is None:
+            if e.tag == "SubTree":
+                return None
+        elif value in robots:
+            out.add(value)
+        else:
+            return None
+    return out
 
 
 def add_yield_guards(doc: TreeDocument, registry: Mapping[str, Any]) -> list[str]:
-    """Wrap each robot's subtree (a ``SubTree`` of the main tree whose ``robot`` is a robot's name, as
-    ``PerRobot`` writes it) in the default yield guard, when the document has several robots, no
+    """Wrap each robot's subtree in the default yield guard, when the document has several robots, no
     ``YieldRequested``, and ``registry`` has the guard's node types (the tree language itself knows nothing of
-    robots). Returns the robots guarded (in ``doc.yield_guarded`` too); the inserted elements take their
-    SubTree's source position, so a diagnostic about them points at the line that made them. Once guarded,
-    a document has a ``YieldRequested``, so a second call changes nothing."""
+    robots). A robot's subtree is a largest part of the main tree whose nodes all act for that one robot: a
+    ``SubTree`` with ``robot`` set to its name (as ``PerRobot`` writes it), or a branch written out for it.
+    Returns the robots guarded (``doc.yield_guarded`` too); the inserted elements take the wrapped element's
+    source position, so a diagnostic about them points at the line that made them. Once guarded, a document
+    has a ``YieldRequested``, so a second call changes nothing."""
     main = doc.trees.get(doc.main_tree_id or "")
     if (len(doc.robots) < 2 or main is None or doc.diagnostics or any(n not in registry for n in GUARD_NODES)
             or doc.root.find(f".//{YIELD_NODE}") is not None):
         return []
-    parents = {child: parent for parent in main.iter() for child in parent}
     guarded: list[str] = []
-    for sub in [e for e in main.iter("SubTree") if e.get("robot") in doc.robots]:
-        robot = sub.get("robot")
-        parent = parents[sub]
-        i = list(parent).index(sub)
-        parent.remove(sub)
-        guard = _guard(sub, robot)
-        parent.insert(i, guard)
-        loc = doc.location(sub)
-        for elem in guard.iter():
-            if elem is not sub:
-                doc.source.set_node(elem, loc)
-                for attr in elem.attrib:
-                    doc.source.set_attr(elem, attr, loc, generated=True)
-        guarded.append(robot)
-    doc.yield_guarded = guarded
-    return guarded
+
+    def visit(parent: ET.Element) -> None:
+        for i, elem in enumerate(list(parent)):
+            rs = _robots(elem, doc.robots)
+            if rs is None or len(rs) > 1:
+                visit(elem)
+                continue
+            if not rs:
+                continue
+            (robot,) = rs
+            k = guarded.count(robot)
+            parent.remove(elem)
+            guard = _guard(elem, robot, f"{robot}_yield_guard" + (f"_{k + 1}" if k else ""))
+            parent.insert(i, guard)
+            loc, inner = doc.location(elem), set(elem.iter())
+            for e in guard.iter():
+                if e not in inner:
+                    doc.source.set_node(e, loc)
+                    for attr in e.attrib:
+                        doc.source.set_attr(e, attr, loc, generated=True)
+            guarded.append(robot)
+
+    visit(main)
+    doc.yield_guarded = list(dict.fromkeys(guarded))
+    return doc.yield_guarded

@@ -58,3 +58,44 @@ def test_the_guarded_tree_builds_in_btcpp_in_its_own_reactive_nodes():
     assert [[c.tag for c in g] for g in guards] == [["ReactiveSequence", "SubTree"]] * 2
     status = harness.load(text).tree.tick_exactly_once()
     assert status in (harness.bt.NodeStatus.RUNNING, harness.bt.NodeStatus.SUCCESS, harness.bt.NodeStatus.FAILURE)
+
+
+INLINE = """\
+main_tree_to_execute: Main
+trees:
+  Main:
+    Parallel:
+      name: robots
+      policy: success_on_all
+      children:
+        - Sequence:
+            name: first
+            children:
+              - Perceive: {name: look, robot: ur10_1}
+              - WaitSim: {name: pause}
+        - Sequence:
+            name: second
+            children:
+              - Perceive: {name: look, robot: ur10_2}
+              - WaitSim: {name: pause}
+        - SubTree: {ID: Helper, name: helper}
+  Helper:
+    Sequence:
+      name: both
+      children:
+        - Perceive: {name: look, robot: ur10_1}
+        - Perceive: {name: look2, robot: ur10_2}
+"""
+
+
+def test_a_branch_written_out_for_one_robot_is_guarded_and_one_the_main_tree_cannot_tell_is_not(tmp_path):
+    path = tmp_path / "inline.yaml"
+    path.write_text(INLINE)
+    doc = parse_tree_file(path, ROBOTS[:2])
+    build_tree(doc, REGISTRY)
+    assert doc.yield_guarded == ["ur10_1", "ur10_2"]
+    branches = doc.trees["Main"].find("Parallel")
+    assert [(e.tag, e.get("name")) for e in branches] == [("Selector", "ur10_1_yield_guard"), ("Selector", "ur10_2_yield_guard"),
+                                                          ("SubTree", "helper")]  # whom Helper acts for is not the main tree's to say
+    assert [list(g)[1].get("name") for g in list(branches)[:2]] == ["first", "second"]
+    assert doc.location(branches[0]).line == 8  # the line of the branch it guards
