@@ -145,7 +145,10 @@ class Episode:
         if self.cell.perception == "learned":
             from .perception.lazy import LazyLearnedPerception
 
-            perception = LazyLearnedPerception(robot_bodies=robot_bodies, threads=1, weights=self.weights)  # torch at the first look
+            from .perception.levels import TrayLevels
+
+            perception = LazyLearnedPerception(robot_bodies=robot_bodies, threads=1, weights=self.weights,  # torch at the first look
+                                               tray=TrayLevels.of_pack(self.pack))
         else:
             perception = OraclePerception({o.body: o.spec.object_class for o in w.objects.values()}, robot_bodies)
         self.services = Services(

@@ -276,9 +276,12 @@ def _write_postprocess(weights: Path, ds, parts: list[dict], console: Console, m
         "weights": weights.name,
         "min_top_width_m": priors["min_top_width_m"],
         "min_top_z_m": priors["min_top_z_m"],
+        "calibration_tray": priors["calibration_tray"],
         "how": "min_top_width_m: per class, 0.5 x the 1st percentile of the narrower top-face side over the training set's targets "
         "(bt_disasm.perception.learned.evaluate.size_prior); min_top_z_m: per class, the 1st percentile of the targets' top-face "
-        "height less 5 mm (evaluate.height_prior). LearnedPerception drops narrower or lower detections",
+        "height less 5 mm (evaluate.height_prior), over calibration_tray's levels (world z of the tray floor and rim). "
+        "LearnedPerception drops narrower or lower detections; over another tray a limit keeps its height above the floor "
+        "(above the rim, for the cover: bt_disasm.perception.levels)",
         "data": data,
         "reproduce": f"bt-disasm perception calibrate --weights {weights} {data_args}",
     }

@@ -28,6 +28,7 @@ from bt_disasm.config import load_pack
 from bt_disasm.sim.camera import CameraImage
 
 from ..detection import detection_from_mask
+from ..levels import CALIBRATION_TRAY, TrayLevels
 from .dataset import CLASSES, ROBOT_ID, Dataset
 
 IOU_THRESHOLD = 0.5
@@ -81,6 +82,7 @@ class TruthBuilder:
     def __init__(self, ds: Dataset):
         self.ds = ds
         self._packs: dict[str, tuple[dict, dict]] = {}  # pack name -> (specs, home tops): each image's own pack
+        self._levels: dict[str, TrayLevels] = {}
 
     def pack(self, name: str) -> tuple[dict, dict]:
         if name not in self._packs:
@@ -89,7 +91,14 @@ class TruthBuilder:
                 {o.name: o for o in pack.objects},
                 {o.name: np.array(pack.world_xyz(o)) + [0.0, 0.0, o.half_height] for o in pack.objects},
             )
+            self._levels[name] = TrayLevels.of_pack(pack)
         return self._packs[name]
+
+    def tray(self, i: int) -> TrayLevels:
+        """The levels of the tray image ``i`` shows."""
+        name = str(self.ds.pack[i])
+        self.pack(name)
+        return self._levels[name]
 
     def __call__(self, i: int, img: CameraImage) -> GroundTruth:
         ds = self.ds
@@ -133,17 +142,23 @@ def height_prior(ds: Dataset, percentile: float = 1.0, margin_m: float = 0.005) 
 
 def postprocess_priors(ds: Dataset, percentile: float = 1.0, factor: float = 0.5, margin_m: float = 0.005) -> dict[str, dict[str, float]]:
     """``size_prior`` and ``height_prior`` in one pass over the dataset's targets:
-    {"min_top_width_m": {class: m}, "min_top_z_m": {class: m}}."""
+    {"min_top_width_m": {class: m}, "min_top_z_m": {class: m}, "calibration_tray": the levels they are over}. The
+    heights are world heights over the first image's tray; a top over another tray keeps its height above its
+    floor (its rim, for a cover: ``perception.levels``)."""
     truth = TruthBuilder(ds)
     widths: dict[str, list[float]] = {c: [] for c in CLASSES}
     tops: dict[str, list[float]] = {c: [] for c in CLASSES}
+    cal = truth.tray(0) if len(ds) else CALIBRATION_TRAY  # tops over other trays are carried over to the first image's
     for i in range(len(ds)):
+        tray = truth.tray(i)
         for ci, _m, _top, det in truth(i, camera_image(ds, i)).targets:
-            widths[CLASSES[ci]].append(min(det.footprint[2], det.footprint[3]))
-            tops[CLASSES[ci]].append(det.top_z)
+            c = CLASSES[ci]
+            widths[c].append(min(det.footprint[2], det.footprint[3]))
+            tops[c].append(det.top_z if tray == cal else det.top_z + cal.reference(c) - tray.reference(c))
     return {
         "min_top_width_m": {c: round(factor * float(np.percentile(v, percentile)), 4) for c, v in widths.items() if v},
         "min_top_z_m": {c: round(float(np.percentile(v, percentile)) - margin_m, 4) for c, v in tops.items() if v},
+        "calibration_tray": {"floor_z": cal.floor_z, "rim_z": cal.rim_z},
     }
 
 
@@ -175,6 +190,8 @@ def evaluate(
         img = camera_image(ds, i)
         blocked = ds.inst[i] == ROBOT_ID
         gt = truth(i, img)
+        if hasattr(perception, "set_tray"):
+            perception.set_tray(truth.tray(i))  # the height limits over the tray this image shows
         targets, ignored, carried = gt.targets, gt.ignored, gt.carried
         n_carried += len(carried)
         # predictions (timed like the loop: segmentation + detections)

@@ -19,6 +19,7 @@ from bt_disasm.resources import asset_path
 from bt_disasm.sim.camera import CameraImage
 
 from ..detection import Detection, detection_from_mask
+from ..levels import CALIBRATION_TRAY, TrayLevels, height_limits
 from .dataset import CLASSES
 from .inputs import height_map, make_input
 from .runtime import open_runner
@@ -401,7 +402,8 @@ class LearnedPerception:
 
     ``body_classes`` is accepted for interface parity and ignored (the model never reads simulator ids).
     ``robot_bodies`` only marks the arms' own pixels for the occlusion check (``partial``), as the robots
-    know their own geometry; object pixels come from the model alone.
+    know their own geometry; object pixels come from the model alone. ``tray``: the levels of the tray in view
+    (``TrayLevels.of_pack``), as the world model's tray gate knows them; the height limits follow it.
     """
 
     name = "learned"
@@ -417,6 +419,7 @@ class LearnedPerception:
         min_top_width: dict[str, float] | None = None,
         min_top_z: dict[str, float] | None = None,
         backend: str = "auto",
+        tray: TrayLevels | None = None,
     ):
         t0 = time.perf_counter()
         wpath = Path(weights) if weights is not None else asset_path(DEFAULT_WEIGHTS)
@@ -430,12 +433,21 @@ class LearnedPerception:
         # narrowest plausible top face per class, measured on the training set (evaluate.size_prior)
         self.postprocess = load_postprocess(wpath)
         self.min_top_width = dict(self.postprocess.get("min_top_width_m", {}) if min_top_width is None else min_top_width)
-        # lowest plausible top face per class (evaluate.height_prior); absent in older constants: no limit
-        self.min_top_z = dict(self.postprocess.get("min_top_z_m", {}) if min_top_z is None else min_top_z)
+        # lowest plausible top face per class (evaluate.height_prior); absent in older constants: no limit. Measured
+        # over the calibration images' tray, carried over to the tray in front of the camera (``tray``)
+        cal = self.postprocess.get("calibration_tray")
+        self.calibration_tray = TrayLevels(**cal) if cal else CALIBRATION_TRAY
+        self._calibrated_min_top_z = dict(self.postprocess.get("min_top_z_m", {}) if min_top_z is None else min_top_z)
+        self.set_tray(tray)
         # the forward pass: ONNX Runtime where the graph beside the weights matches them, else torch (runtime)
         self.runner, self.backend_note = open_runner(wpath, backend, threads, tuple(image_size))
         self.backend = self.runner.name
         self.load_s = time.perf_counter() - t0
+
+    def set_tray(self, tray: TrayLevels | None) -> None:
+        """Look at ``tray`` from now on (None: the limits as measured, world heights)."""
+        self.tray = tray
+        self.min_top_z = height_limits(self._calibrated_min_top_z, self.calibration_tray, tray)
 
     def robot_mask(self, image: CameraImage) -> np.ndarray | None:
         """The robots' own pixels (a robot knows its geometry; the segmentation buffer stands in for that)."""
@@ -454,7 +466,9 @@ class LearnedPerception:
         if robot is None:
             robot = self.robot_mask(image)
         height = height_map(image.depth_m, image.K, image.T_world_cam)
-        x = make_input(image.rgb, image.depth_m, image.K, image.T_world_cam, height)[None]
+        lift = 0.0 if self.tray is None else self.tray.floor_z - self.calibration_tray.floor_z
+        # the network saw heights over trays on the table: over a raised tray, heights above its floor as they were
+        x = make_input(image.rgb, image.depth_m, image.K, image.T_world_cam, height if lift == 0.0 else height - np.float32(lift))[None]
         t1 = time.perf_counter()
         cls_map, prob, boundary = self.runner(x)
         t2 = time.perf_counter()
