@@ -211,13 +211,12 @@ def _validate(args: argparse.Namespace) -> int:
 # -- show ----------------------------------------------------------------------------------------------
 def export_xml(doc: Any, registry: dict[str, Any], with_model: bool = True) -> str:
     """The document as BT.CPP v4 XML, with a ``<TreeNodesModel>`` of the custom node types it uses (Groot2 and
-    BT.CPP need it for nodes they do not know) and of its trees' port defaults. It shows what runs: the default
-    yield guard where the tree gets one (:mod:`.yieldguard`)."""
+    BT.CPP need it for nodes they do not know) and of its trees' port defaults. A document that was built
+    (``bt-disasm show``) has the default yield guard where it got one (:mod:`.yieldguard`); one only parsed is
+    the file as written."""
     from .build import btcpp_root
     from .catalogue import catalogue, model_element, subtree_models
-    from .yieldguard import add_yield_guards
 
-    add_yield_guards(doc, registry)
     root = btcpp_root(doc)
     if with_model:
         used = {e.tag for e in root.iter()}

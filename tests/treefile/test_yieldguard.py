@@ -52,7 +52,10 @@ def test_one_robot_a_tree_with_its_own_yield_node_or_a_registry_without_the_node
 
 
 def test_the_guarded_tree_builds_in_btcpp_in_its_own_reactive_nodes():
-    text = export_xml(parse_tree_file(SIMPLE, ROBOTS[:2]), REGISTRY)
+    doc = parse_tree_file(SIMPLE, ROBOTS[:2])
+    assert "yield_guard" not in export_xml(doc, REGISTRY)  # the file as written (a BT.CPP file comes back as it was)
+    build_tree(doc, REGISTRY)  # what `bt-disasm show` and a run do
+    text = export_xml(doc, REGISTRY)
     root = ET.fromstring(text.split("\n", 1)[1])
     guards = [e for e in root.iter("ReactiveFallback") if e.get("name", "").endswith("_yield_guard")]
     assert [[c.tag for c in g] for g in guards] == [["ReactiveSequence", "SubTree"]] * 2
