@@ -17,7 +17,7 @@ from py_trees.ports import PortInformation, PortsMixin
 
 from bt_disasm.coordination import CoordinationParams, Coordinator
 from bt_disasm.services import Services
-from bt_disasm.worldmodel import WorldModel
+from bt_disasm.worldmodel import TrackState, WorldModel
 
 ROBOT_PORT = PortInformation(data_type=str, required=True, description="robot this node acts for")
 TARGET_IN = PortInformation(data_type=int, required=True, description="world-model track id of the target")
@@ -75,6 +75,15 @@ class DisasmBehaviour(PortsMixin, py_trees.behaviour.Behaviour):
     @property
     def now(self) -> float:
         return self.sv.world.time
+
+    def holds(self, track_id: int | None) -> bool:
+        """This robot's cup holds the object of ``track_id``: the steps of a pick up to the grasp are done. A tree
+        with no branch of its own for an object still held (its move to the bin failed) chooses it again
+        (RankTargets), and ReserveZone, PlanMove to its pregrasp and VacuumGrasp then succeed at once, so the
+        pick's own move to the bin is tried again."""
+        tr = self.objects.tracks.get(track_id) if track_id is not None else None
+        return (tr is not None and tr.state == TrackState.GRASPED and tr.owner == self.robot
+                and self.sv.grippers[self.robot].held is not None)
 
     def asked_to_yield(self) -> bool:
         """Has the coordinator told this robot to get out of the others' way? (Nodes that wait poll this.)"""

@@ -168,6 +168,9 @@ class PlanMove(DisasmBehaviour):
 
     def update(self) -> py_trees.common.Status:
         goal = self.get_input("goal")
+        if goal == "pregrasp" and not self._planned and self.holds(self.get_input("target")):
+            self.feedback_message = "holds it already: nothing to approach"
+            return py_trees.common.Status.SUCCESS
         if goal == "drop" and self.sv.grippers[self.robot].held is None:
             return self.fail("nothing held to put away (the object slipped off the cup)")
         if not self._planned and self._error is None and goal != "park" and self.asked_to_yield() and self.sv.grippers[self.robot].held is None:

@@ -24,7 +24,8 @@ class ReserveZone(DisasmBehaviour):
     def update(self) -> py_trees.common.Status:
         sv = self.sv
         robot, target = self.robot, self.get_input("target")
-        if not sv.reservations.claim(target, robot, self.now):
+        held = self.holds(target)  # its own already: nothing to claim, its removal has started
+        if not held and not sv.reservations.claim(target, robot, self.now):
             return self.fail(f"target {target} is taken")
         self.objects_written()
         zones = [z.strip() for z in self.get_input("zones").split(",") if z.strip()]
@@ -35,5 +36,6 @@ class ReserveZone(DisasmBehaviour):
         if not got:
             self.feedback_message = f"waiting for zone(s) {', '.join(zones)}"
             return py_trees.common.Status.RUNNING
-        sv.removals.started(robot, target, self.objects.tracks[target].object_class, self.now)
+        if not held:
+            sv.removals.started(robot, target, self.objects.tracks[target].object_class, self.now)
         return py_trees.common.Status.SUCCESS

@@ -43,8 +43,11 @@ class VacuumGrasp(DisasmBehaviour):
         sv, robot = self.sv, self.robot
         sv.grippers[robot].seal_failed = False  # GraspSealFailed tells of this attempt only
         self._track = self.objects.tracks.get(self.get_input("target"))
+        self._held = self.holds(self.get_input("target"))  # grasped already (chosen again to be put away)
         if self._track is None:
             self._error = "unknown target"
+            return
+        if self._held:
             return
         # the target and what lies under it may be touched by the cup / held object on the vertical moves
         self._ignore = pick.stack_bodies(sv.motion, self.objects, self._track, self.params.hover_m)
@@ -102,6 +105,9 @@ class VacuumGrasp(DisasmBehaviour):
                 self.coordinator.hold_off(self.robot, self._track.id, self.now, blocked=False, from_home=True)
 
     def update(self) -> py_trees.common.Status:
+        if self._held:
+            self.feedback_message = "holds it already"
+            return py_trees.common.Status.SUCCESS
         if self._pending is not None and self._pending[1] == "approach" and self.asked_to_yield():
             return self.fail("yielding: the coordinator asks this robot to get out of the way")
         if self._pending is not None and self._error is None and self.now >= self._retry_at:

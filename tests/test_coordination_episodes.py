@@ -42,6 +42,18 @@ def test_a_users_first_tree_without_a_yield_step_completes_the_wide_tray_through
     assert any("run under the default yield guard" in w for w in r["warnings"])
 
 
+def test_a_users_first_tree_puts_away_what_it_still_holds_after_its_move_to_the_bin_failed():
+    # generated:308, x2: ur10_1's move to the bin with a leaf cell was blocked by ur10_2; the tree has no branch
+    # for an object still held, so ur10_1 went on to pregrasps of new targets with the cell on its cup, failed
+    # each, and the watchdog ended the run at 9/14. RankTargets now chooses what the robot holds, the steps up to
+    # the grasp see it done, and the move to the bin is tried again.
+    tree = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:308", perception="learned", seed=0, time_limit_s=300.0))
+    assert r["stall"] is None and r["collisions"] == 0
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 14
+    assert any("blocked by another robot" in text and ".to_bin:" in text for _, _, text in r["events"])
+
+
 def test_no_progress_ends_the_episode_with_a_stall_report(tmp_path):
     tree = tmp_path / "idle.yaml"
     tree.write_text(IDLE_TREE)
