@@ -229,6 +229,11 @@ class Episode:
                 break
             if coordinator.stalled(w.time):
                 self.stall = coordinator.stall_report(w.time, self._tips(workers))
+                awaiting = len(self.services.model.awaiting_look())
+                if awaiting:  # work only a look can make: the waits say nothing of it
+                    self.stall["awaiting_look"] = awaiting
+                    self.stall["message"] += (f"; {awaiting} place(s) await a fresh look (where a lifted object lay, a track to "
+                                              "be seen again): a robot must look from where it sees them, as from home")
                 self.services.log("ERROR", f"stall: {self.stall['message']}")
                 status = py_trees.common.Status.FAILURE
                 self.end = "stall"

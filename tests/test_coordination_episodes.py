@@ -54,6 +54,18 @@ def test_a_users_first_tree_puts_away_what_it_still_holds_after_its_move_to_the_
     assert any("blocked by another robot" in text and ".to_bin:" in text for _, _, text in r["events"])
 
 
+def test_a_stall_with_work_only_a_look_can_make_says_so(tmp_path):
+    # a user's tree whose robots never go home after a drop: what lay under lifted objects waits for a look from
+    # a view that takes in the tray, which never comes; the waits alone named nobody
+    simple = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
+    tree = tmp_path / "no_home.yaml"
+    tree.write_text("".join(line for line in simple.read_text().splitlines(keepends=True) if "goal: home" not in line))
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:101", perception="learned", seed=0, time_limit_s=300.0))
+    assert r["status"] == "FAILURE" and r["removed"] < r["total"]
+    assert r["stall"]["awaiting_look"] > 0
+    assert "await a fresh look" in r["stall"]["message"]
+
+
 def test_no_progress_ends_the_episode_with_a_stall_report(tmp_path):
     tree = tmp_path / "idle.yaml"
     tree.write_text(IDLE_TREE)
