@@ -68,7 +68,7 @@ class RankTargets(DisasmBehaviour):
 
     def update(self) -> py_trees.common.Status:
         sv, robot = self.sv, self.robot
-        held = next((t for t in self.objects.tracks.values() if self.holds(t.id)), None) if sv.grippers[robot].held is not None else None
+        held = self.objects.grasped_by(robot) if sv.grippers[robot].held is not None else None
         if held is not None:  # what it holds goes first: its move to the bin failed, and the tree has no branch for it
             self._set_output("target", held.id)
             self.feedback_message = f"putting away {held.label} first"

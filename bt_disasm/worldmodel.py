@@ -237,6 +237,10 @@ class WorldModel:
     def active(self) -> list[Track]:
         return [t for t in self.tracks.values() if t.state in ACTIVE]
 
+    def grasped_by(self, robot: str) -> Track | None:
+        """The track of what ``robot``'s cup holds (grasped, not yet dropped), if any."""
+        return next((t for t in self.tracks.values() if t.state == TrackState.GRASPED and t.owner == robot), None)
+
     def unfinished(self) -> list[Track]:
         """Tracks not yet removed (including those held by a gripper), but the provisional."""
         return [t for t in self.tracks.values() if t.state in (*ACTIVE, TrackState.GRASPED) and not t.provisional]

@@ -38,8 +38,7 @@ def in_use(path: Path) -> bool:
     if fcntl is None or not partial.exists():
         return False
     try:
-        with open(partial, "rb") as f:
-            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)  # released when f closes
+        hold(partial).close()  # taken and released at once: nobody holds it
     except BlockingIOError:
         return True
     except OSError:

@@ -19,7 +19,7 @@ from .btcpp import AUTOREMAP, BTCPP_BUILTINS, METADATA_ATTRIBUTES, SCRIPT_ATTRIB
 from .builtin_nodes import BUILTIN_NODES
 from .diagnostics import Diagnostic, Location, did_you_mean, sorted_diagnostics
 from .document import MAIN_TREE_ATTR, TreeDocument
-from .yieldguard import YIELD_NODE
+from .yieldguard import YIELD_NODE, has_yield_node
 from .nodes import (
     COMPOSITE_ATTRIBUTES,
     PARALLEL_POLICIES,
@@ -519,7 +519,7 @@ def tree_warnings(doc: TreeDocument) -> list[Diagnostic]:
     other's way"). A warning: a tree that never lets its robots block each other needs none."""
     if len(doc.robots) < 2:
         return []
-    if not doc.yield_guarded and doc.root.find(f".//{YIELD_NODE}") is not None:
+    if not doc.yield_guarded and has_yield_node(doc):
         return []  # the tree decides itself how its robots yield
     main = doc.trees.get(doc.main_tree_id or "")
     loc = doc.location(main) if main is not None else Location(doc.path, 1, 1)

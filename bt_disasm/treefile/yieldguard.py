@@ -32,6 +32,11 @@ YIELD_NODE = "YieldRequested"
 GUARD_NODES = (YIELD_NODE, "ReleaseReservations", "PlanMove", "AwaitRelease")  # bt_disasm's behaviours
 
 
+def has_yield_node(doc: TreeDocument) -> bool:
+    """Does any node of the document obey the coordinator's order to yield (the guard's own included)?"""
+    return doc.root.find(f".//{YIELD_NODE}") is not None
+
+
 def _node(tag: str, attrs: dict[str, str], children: list[ET.Element] = ()) -> ET.Element:
     elem = ET.Element(tag, attrs)
     elem.extend(children)
@@ -75,7 +80,7 @@ def add_yield_guards(doc: TreeDocument, registry: Mapping[str, Any]) -> list[str
     has a ``YieldRequested``, so a second call changes nothing."""
     main = doc.trees.get(doc.main_tree_id or "")
     if (len(doc.robots) < 2 or main is None or doc.diagnostics or any(n not in registry for n in GUARD_NODES)
-            or doc.root.find(f".//{YIELD_NODE}") is not None):
+            or has_yield_node(doc)):
         return []
     guarded: list[str] = []
 

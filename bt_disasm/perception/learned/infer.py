@@ -448,6 +448,8 @@ class LearnedPerception:
         """Look at ``tray`` from now on (None: the limits as measured, world heights)."""
         self.tray = tray
         self.min_top_z = height_limits(self._calibrated_min_top_z, self.calibration_tray, tray)
+        # the network saw heights over trays on the table: over a raised tray, heights above its floor as they were
+        self._lift = 0.0 if tray is None else tray.floor_z - self.calibration_tray.floor_z
 
     def robot_mask(self, image: CameraImage) -> np.ndarray | None:
         """The robots' own pixels (a robot knows its geometry; the segmentation buffer stands in for that)."""
@@ -466,8 +468,7 @@ class LearnedPerception:
         if robot is None:
             robot = self.robot_mask(image)
         height = height_map(image.depth_m, image.K, image.T_world_cam)
-        lift = 0.0 if self.tray is None else self.tray.floor_z - self.calibration_tray.floor_z
-        # the network saw heights over trays on the table: over a raised tray, heights above its floor as they were
+        lift = self._lift
         x = make_input(image.rgb, image.depth_m, image.K, image.T_world_cam, height if lift == 0.0 else height - np.float32(lift))[None]
         t1 = time.perf_counter()
         cls_map, prob, boundary = self.runner(x)
