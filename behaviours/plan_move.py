@@ -69,6 +69,9 @@ class PlanMove(DisasmBehaviour):
         try:
             self._segment = self._plan()
             self._planned = True
+            if goal == "pregrasp":
+                tr = self.objects.tracks[self.get_input("target")]
+                self.sv.removals.approached(self.robot, tr.id, tr.object_class, self.now)
         except ConflictError as e:
             if e.blockers:
                 self.coordinator.blocked(self.robot, e.blockers, self._what(), "their motion or rest", self.now)

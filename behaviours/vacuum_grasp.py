@@ -206,6 +206,7 @@ class VacuumGrasp(DisasmBehaviour):
         tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
         self.objects.set_state(tr.id, TrackState.GRASPED, robot)
         self.objects_written()
+        sv.removals.approached(robot, tr.id, tr.object_class, self.now)
         sv.removals.grasped(robot, touched, self.now)
         self.coordinator.grasped(robot)
         q = sv.motion.start_q(robot)

@@ -44,6 +44,14 @@ class RemovalLog:
         self._current[robot] = rec
         self.records.append(rec)
 
+    def approached(self, robot: str, track_id: int, object_class: str, t: float) -> None:
+        """``robot`` sets out for ``track_id`` (its move above it, or its grasp): a removal starts here unless one
+        is under way (claimed, not yet dropped). Why: a tree without ReserveZone claims nothing, and its runs
+        reported every object removed by nobody, with a makespan of 0 s."""
+        cur = self._current.get(robot)
+        if cur is None or cur.t_drop is not None:
+            self.started(robot, track_id, object_class, t)
+
     def grasped(self, robot: str, name: str, t: float) -> None:
         rec = self._current.get(robot)
         if rec is not None:

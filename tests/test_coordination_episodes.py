@@ -152,3 +152,17 @@ def test_five_robots_carry_a_cover_each_saw_only_in_part_without_touching_it():
     (top,) = [o for o in r["objects"] if o["name"] == "Battery_Top"]
     assert top["in_correct_bin"]
     assert r["collisions"] == 0 and r["protective_stops"] == 0
+
+
+def test_a_tree_without_reserve_zone_reports_who_removed_each_object_and_when(tmp_path):
+    # nothing in such a tree claims a target, and the removal records began only at a claim: every object was
+    # reported removed by nobody, with a makespan of 0 s. The move above the target now starts the record.
+    simple = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
+    tree = tmp_path / "no_claims.yaml"
+    tree.write_text("".join(line for line in simple.read_text().splitlines(keepends=True) if "ReserveZone" not in line))
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:311", perception="oracle", seed=0, time_limit_s=300.0))
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 5 and r["collisions"] == 0
+    for o in r["objects"]:
+        assert o["robot"] in ("ur10_1", "ur10_2") and 0 <= o["t_start"] < o["t_grasp"] < o["t_drop"], o
+    assert r["makespan_s"] == max(o["t_drop"] for o in r["objects"]) > 0
+    assert sum(rb["objects"] for rb in r["robots"].values()) == 5
