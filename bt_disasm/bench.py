@@ -1,7 +1,8 @@
 """``bt-disasm bench``: the concurrency benchmark, measured side by side in one invocation.
 
 Runs, on the same seeds, the paper's alternating tree and the default concurrent tree on the paper's cell,
-and the default tree on cells with 1, 2, 3 and 4 robots, at velocity scaling 1.0 and 0.1; prints makespans
+and the default tree (or ``--tree``) on cells with 1, 2, 3 and 4 robots (or ``--cells``), at velocity scaling 1.0
+and 0.1; prints makespans
 (medians over the seeds), their ratios, idle fractions, protective stops, collisions and the minimum
 separation, and writes every run to JSON (plus a plot). Each episode runs in a fresh process (PyBullet and
 OMPL keep global state), several at a time.
@@ -31,13 +32,35 @@ class Config:
     faults: str | None = None  # --faults text (bt-disasm soak); None: none
 
 
+ALTERNATING = "alternating (paper)"
+DEFAULT_TREE = "disassembly"
+SHIPPED_CELLS = ("ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4")
 CONFIGS = (
-    Config("alternating (paper)", "paper_alternating", "ur10_x2"),
-    Config("concurrent, 1 robot", "disassembly", "ur10_x1"),
-    Config("concurrent, 2 robots", "disassembly", "ur10_x2"),
-    Config("concurrent, 3 robots", "disassembly", "ur10_x3"),
-    Config("concurrent, 4 robots", "disassembly", "ur10_x4"),
+    Config(ALTERNATING, "paper_alternating", "ur10_x2"),
+    Config("concurrent, 1 robot", DEFAULT_TREE, "ur10_x1"),
+    Config("concurrent, 2 robots", DEFAULT_TREE, "ur10_x2"),
+    Config("concurrent, 3 robots", DEFAULT_TREE, "ur10_x3"),
+    Config("concurrent, 4 robots", DEFAULT_TREE, "ur10_x4"),
 )
+
+
+def config_label(tree: str, cell: str, cell_name: str, robots: int) -> str:
+    """``concurrent, 2 robots`` for the shipped tree on a shipped cell; a tree of the user's goes by its file's
+    stem, a cell of the user's by its name and robot count (``mine, pentagon_x5 (5 robots)``)."""
+    name = "concurrent" if tree == DEFAULT_TREE else Path(tree).stem
+    count = f"{robots} robot" + ("" if robots == 1 else "s")
+    return f"{name}, {count}" if cell in SHIPPED_CELLS else f"{name}, {cell_name} ({count})"
+
+
+def bench_configs(tree: str, cells: list[tuple[str, str, int]], keep: set[int] | None = None) -> tuple[Config, ...]:
+    """The alternating tree on the paper's cell (the baseline), then ``tree`` on each of ``cells`` ((cell as
+    given, its name, its robot count), in order) whose robot count is in ``keep`` (None: all). Why the tree and
+    cells are options: a user benchmarks the tree and the cell they bring, beside the paper's protocol."""
+    out = [Config(ALTERNATING, "paper_alternating", "ur10_x2")]
+    for cell, name, robots in cells:
+        if keep is None or robots in keep:
+            out.append(Config(config_label(tree, cell, name, robots), tree, cell))
+    return tuple(out)
 
 
 DEFAULT_PACK = "nissan_env200"
@@ -219,8 +242,9 @@ def summarize(results: list[dict]) -> dict:
                 "wall_max_s": max(r["wall_s"] for r in rs),
                 "_runs": rs,
             }
-        alt_rows = rows.get("alternating (paper)", {}).get("_runs")
-        one_rows = rows.get("concurrent, 1 robot", {}).get("_runs")
+        alt_rows = rows.get(ALTERNATING, {}).get("_runs")
+        # the speed-up is over the first one-robot configuration (ur10_x1 by default)
+        one_rows = next((row["_runs"] for k, row in rows.items() if row["robots"] == 1 and k != ALTERNATING), None)
         for row in rows.values():
             rs = row.pop("_runs")
             # on the same pack and seed, then the median: packs differ far more than configurations do
@@ -318,15 +342,21 @@ def _cmd(args) -> int:
         return 2
     seeds = list(range(n_seeds))
     t0 = time.perf_counter()
-    configs = CONFIGS
+    cell_args = [c.strip() for c in args.cells.split(",") if c.strip()] if args.cells else list(SHIPPED_CELLS)
+    cells, problems = _load_cells(cell_args)
+    if problems:
+        for m in problems:
+            err.print(m, style="red", markup=False, highlight=False, soft_wrap=True)
+        return 2
+    keep = None
     if args.robots:
-        counts = {c.cell[-1] for c in CONFIGS}
-        wrong = [x for x in args.robots.split(",") if x.strip() not in counts]
+        counts = sorted({n for _, _, n in cells})
+        wrong = [x for x in args.robots.split(",") if not x.strip().isdigit() or int(x) not in counts]
         if wrong:
-            err.print(f"error: --robots {args.robots}: robot counts are {', '.join(sorted(counts))}", style="red", markup=False)
+            err.print(f"error: --robots {args.robots}: the cells' robot counts are {', '.join(map(str, counts))}", style="red", markup=False)
             return 2
         keep = {int(x) for x in args.robots.split(",")}
-        configs = tuple(c for c in CONFIGS if c.tree == "paper_alternating" or int(c.cell[-1]) in keep)
+    configs = bench_configs(args.tree, cells, keep)
     problems = _check_inputs(args, packs, configs)  # before hours of episodes, not after
     if problems:
         for m in problems:
@@ -366,12 +396,35 @@ def _cmd(args) -> int:
     return 0
 
 
+def _load_cells(given: list[str]) -> tuple[list[tuple[str, str, int]], list[str]]:
+    """(cell as given, its name, its robot count) for each ``--cells`` entry, and every problem of those files."""
+    from .validation import InputError, load_cell_checked
+
+    cells, problems = [], []
+    for c in dict.fromkeys(given):
+        try:
+            cfg = load_cell_checked(c)
+        except (InputError, FileNotFoundError) as e:
+            problems += [str(d) for d in e.errors] if isinstance(e, InputError) else [f"error: --cells {c}: {e}"]
+            continue
+        cells.append((c, cfg.name, len(cfg.robots)))
+    return cells, problems
+
+
 def _check_inputs(args, packs: list[str], configs) -> list[str]:
-    """Every pack in every cell the bench will use, the planner and the output path: all problems at once."""
-    from .validation import InputError, check_together, load_cell_checked, load_pack_checked
+    """Every pack in every cell the bench will use, each tree against each cell (and each pack's zones), the
+    planner and the output path: all problems at once."""
+    from types import SimpleNamespace
+
+    from .resources import resolve_named
+    from .validation import InputError, check_together, load_cell_checked, load_pack_checked, tree_errors, tree_pack_errors
     from .validation.options import output_problem, weights_option_problem
 
     out: list[str] = []
+    try:
+        resolve_named(args.tree, "trees")
+    except FileNotFoundError as e:
+        out.append(f"error: --tree {args.tree}: {e}")
     problem = output_problem(Path(args.out or DEFAULT_OUT), "--out")
     if problem:
         out.append(f"error: {problem}")
@@ -383,15 +436,21 @@ def _check_inputs(args, packs: list[str], configs) -> list[str]:
     problem = weights_option_problem(args.weights, args.perception)
     if problem:
         out.append(f"error: {problem}")
-    cells = [load_cell_checked(c) for c in sorted({c.cell for c in configs})]
+    pairs = sorted({(c.tree, c.cell) for c in configs})
+    cells = {c: load_cell_checked(c) for c in sorted({c for _, c in pairs})}
+    for tree, c in pairs:
+        opts = SimpleNamespace(tree=tree, cell=c, plugins=(), overrides={}, include_paths=())
+        out += [str(d) for d in tree_errors(opts, cells[c]) if str(d) not in out]  # one tree on two cells: once
     for name in packs:
         try:
             pack = load_pack_checked(name)
         except InputError as e:
             out += [str(d) for d in e.errors]
             continue
-        for cell in cells:
+        for cell in cells.values():
             out += [str(d) for d in check_together(cell, pack)]
+        for tree, c in pairs:
+            out += [str(d) for d in tree_pack_errors(tree, [r.name for r in cells[c].robots], pack) if str(d) not in out]
     return out
 
 
@@ -427,7 +486,11 @@ def register(sub) -> None:
     b.add_argument("--planner", default=None)
     b.add_argument("--perception", choices=("oracle", "learned"), default=None, help="for every run (default: each cell's own)")
     b.add_argument("--weights", default=None, metavar="FILE.pt", help="learned perception's weights for every run (default: each cell's)")
-    b.add_argument("--robots", default="", help="robot counts to run, e.g. 1,2 (default: 1,2,3,4)")
+    b.add_argument("--robots", default="", help="robot counts to run, e.g. 1,2 (default: every cell's)")
+    b.add_argument("--tree", default=DEFAULT_TREE, help="tree file or shipped name the concurrent rows run (default: disassembly); "
+                   "the alternating row always runs the paper's protocol")
+    b.add_argument("--cells", default="", help="cell files or shipped names for the concurrent rows, comma-separated "
+                   "(default: ur10_x1,ur10_x2,ur10_x3,ur10_x4); the speed-up is over the first one-robot cell among them")
     b.add_argument("--out", default=None, help="results JSON (default runs/bench.json; with --paper a folder, default runs/paper)")
     b.add_argument("--paper", action="store_true",
                    help="the paper's Tables 1 and 2 beside ours: RRT, RRTConnect, RRTstar, alternating and concurrent trees, at velocity scaling 0.1")

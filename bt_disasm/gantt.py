@@ -7,6 +7,8 @@ the commands that draw.
 
 from __future__ import annotations
 
+import re
+
 from pathlib import Path
 
 from .activity import ACTIVITY_COLORS, KINDS
@@ -99,15 +101,21 @@ def plot_scaling(summary: dict, path: Path | str, paper_makespan_s: float | None
     plt = _plt()
     fig, axes = plt.subplots(1, len(summary), figsize=(5.5 * len(summary), 4), squeeze=False)
     for ax, (speed, rows) in zip(axes[0], summary.items()):
-        conc = sorted(((r["robots"], r) for k, r in rows.items() if not k.startswith("alternating")), key=lambda x: x[0])
         top = max(r["makespan_max_s"] for r in rows.values())
         ticks = {r["robots"] for r in rows.values()}
-        if conc:
+        # one line per tree on the shipped cells ("concurrent, 2 robots"); a cell of the user's is a point of its own
+        series: dict[str, list[tuple[int, dict]]] = {}
+        for k, r in rows.items():
+            if not k.startswith("alternating"):
+                m = re.fullmatch(r"(.*), \d+ robots?", k)
+                series.setdefault(m.group(1) if m else k, []).append((r["robots"], r))
+        for name, conc in series.items():
+            conc.sort(key=lambda x: x[0])
             xs = [n for n, _ in conc]
             med = [r["makespan_median_s"] for _, r in conc]
             lo = [r["makespan_median_s"] - r["makespan_min_s"] for _, r in conc]
             hi = [r["makespan_max_s"] - r["makespan_median_s"] for _, r in conc]
-            ax.errorbar(xs, med, yerr=[lo, hi], marker="o", capsize=3, label="concurrent (default tree)")
+            ax.errorbar(xs, med, yerr=[lo, hi], marker="o", capsize=3, label="concurrent (default tree)" if name == "concurrent" else name)
         alt = rows.get("alternating (paper)")
         if alt:  # beside the concurrent point of the same robot count
             ax.errorbar([alt["robots"] + 0.12], [alt["makespan_median_s"]], yerr=[[alt["makespan_median_s"] - alt["makespan_min_s"]], [alt["makespan_max_s"] - alt["makespan_median_s"]]],

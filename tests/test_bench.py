@@ -3,6 +3,9 @@ input checks before the first episode."""
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import pytest
 
 from bt_disasm.bench import speedup_bound, summarize
@@ -51,3 +54,45 @@ def test_bench_inputs_are_checked_before_the_first_episode_without_an_out_path(c
     err = capsys.readouterr().err
     assert "--planner Nope: unknown" in err and f"--weights: no weights file at {tmp_path / 'no.pt'}" in err
     assert "Traceback" not in err
+
+
+def test_a_users_tree_and_cells_make_the_rows_beside_the_papers_protocol():
+    from bt_disasm.bench import ALTERNATING, bench_configs
+
+    cells = [("ur10_x1", "ur10_x1", 1), ("mine/tee.yaml", "tee_x3", 3), ("ur10_x2", "ur10_x2", 2)]
+    configs = bench_configs("trees/mine.yaml", cells)
+    assert [(c.label, c.tree, c.cell) for c in configs] == [
+        (ALTERNATING, "paper_alternating", "ur10_x2"),
+        ("mine, 1 robot", "trees/mine.yaml", "ur10_x1"),
+        ("mine, tee_x3 (3 robots)", "trees/mine.yaml", "mine/tee.yaml"),
+        ("mine, 2 robots", "trees/mine.yaml", "ur10_x2"),
+    ]
+    assert [c.label for c in bench_configs("disassembly", cells, keep={2})] == [ALTERNATING, "concurrent, 2 robots"]
+
+
+def test_the_speedup_is_over_the_first_one_robot_row_whatever_its_tree():
+    results = [_run("mine, 1 robot", 1, "a", 90.0), _run("mine, tee_x3 (3 robots)", 3, "a", 45.0)]
+    assert summarize(results)["1.0"]["mine, tee_x3 (3 robots)"]["speedup_vs_1_robot"] == pytest.approx(2.0)
+
+
+def test_a_bad_tree_or_cell_is_refused_with_its_line_before_the_first_episode(capsys, tmp_path):
+    from bt_disasm.cli import main
+
+    tree = tmp_path / "mine.yaml"
+    tree.write_text("trees:\n  Main:\n    Sequence:\n      children:\n        - Perceive: {robot: \"{robot}\", colour: red}\n")
+    assert main(["bench", "--tree", str(tree), "--cells", f"ur10_x2,{tmp_path / 'no_cell.yaml'}", "--packs", "generated:100"]) == 2
+    assert f"{tmp_path / 'no_cell.yaml'}:1:1: error: no cell file" in capsys.readouterr().err
+    assert main(["bench", "--tree", str(tree), "--robots", "2", "--packs", "generated:100"]) == 2
+    assert f"{tree}:5:40: error: 'Perceive' has no port or argument 'colour'" in capsys.readouterr().err
+
+
+def test_bench_runs_the_users_tree(tmp_path):
+    from bt_disasm.cli import main
+
+    tree = tmp_path / "mine.yaml"
+    tree.write_text((Path(__file__).parent / "data" / "user_trees" / "simple.yaml").read_text())
+    out = tmp_path / "b" / "bench.json"
+    assert main(["bench", "--tree", str(tree), "--robots", "1", "--packs", "generated:311", "--perception", "oracle", "--jobs", "1", "--out", str(out)]) == 0
+    runs = {r["label"]: r for r in json.loads(out.read_text())["runs"]}
+    assert set(runs) == {"alternating (paper)", "mine, 1 robot"}
+    assert runs["mine, 1 robot"]["tree"] == str(tree) and runs["mine, 1 robot"]["removed"] == runs["mine, 1 robot"]["total"] == 5
