@@ -448,7 +448,7 @@ def _check_inputs(args, packs: list[str], configs) -> list[str]:
             out += [str(d) for d in e.errors]
             continue
         for cell in cells.values():
-            out += [str(d) for d in check_together(cell, pack)]
+            out += [str(d) for d in check_together(cell, pack, args.perception)]
         for tree, c in pairs:
             out += [str(d) for d in tree_pack_errors(tree, [r.name for r in cells[c].robots], pack) if str(d) not in out]
     return out

@@ -234,3 +234,20 @@ def test_a_tree_for_several_robots_without_a_yield_node_is_warned_of():
         assert tree_warnings(parse_tree_file(resolve_named(shipped, "trees"), ["ur10_1", "ur10_2", "ur10_3"])) == []
     done = subprocess.run([sys.executable, "-m", "bt_disasm", "validate", str(simple)], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0 and done.stderr.count(": warning: ") == 1 and ": ok (tree 'Main'" in done.stdout
+
+
+def test_a_class_learned_perception_cannot_tell_is_refused_unless_the_run_looks_with_the_oracle(tmp_path):
+    # a bus bar in a cell with a bin for it: with the cell's learned perception the run ended SUCCESS with the
+    # bar in a cable bin; the network has no output for the class
+    cell = tmp_path / "busbar_x2.yaml"
+    cell.write_text((Path(__file__).parents[1] / "assets" / "cells" / "ur10_x2.yaml").read_text().replace(
+        "bins:", "bins:\n  - {name: bar_bin_1, class: bus_bar, robot: ur10_1, center: [-1.05, -0.25], size: [0.30, 0.30, 0.10]}", 1))
+    pack = tmp_path / "busbar.yaml"
+    pack.write_text("name: busbar\nclasses: [leaf_cell, bus_bar]\ntray: {outer: [0.60, 0.44, 0.12], wall: 0.01, floor: 0.01}\nobjects:\n"
+                    "  - {name: Lone, class: leaf_cell, size: [0.14, 0.13, 0.0095], xyz: [0.0, 0.0, 0.015], mass: 0.2}\n"
+                    "  - {name: Bar, class: bus_bar, size: [0.20, 0.03, 0.005], xyz: [0.0, 0.12, 0.0125], mass: 0.1}\n")
+    _, _, errors = load_inputs(cell, pack)
+    (e,) = errors
+    assert str(e).startswith(f"{pack}:6:") and "learned perception knows no class 'bus_bar' (1 object: Bar)" in str(e)
+    assert "--perception oracle" in str(e)
+    assert load_inputs(cell, pack, "oracle")[2] == []

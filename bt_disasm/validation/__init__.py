@@ -115,9 +115,11 @@ def load_pack_checked(value: str | Path) -> PackConfig:
     return pack
 
 
-def check_together(cell: CellConfig, pack: PackConfig) -> list[Diagnostic]:
-    """Problems of this pack in this cell (tray clear of bins and bases, reach, a bin for every class)."""
+def check_together(cell: CellConfig, pack: PackConfig, perception: str | None = None) -> list[Diagnostic]:
+    """Problems of this pack in this cell (tray clear of bins and bases, reach, a bin for every class, a class
+    for every object that the run's perception, ``perception`` or else the cell's, can tell)."""
     problems = geometry.cell_pack_problems(cell, pack, cell.coordination.reach_fraction)
+    problems += geometry.perception_class_problems(pack, perception or cell.perception)
     if not problems:  # the costlier check last (PyBullet, about 0.1 s the first time)
         problems = geometry.home_clearance_problems(cell, pack)
     return _together(problems, cell, pack)
@@ -133,8 +135,9 @@ def _together(problems: Iterable[geometry.Problem], cell: CellConfig, pack: Pack
     return _diagnostics(problems, {"cell": cell.source, "pack": pack.source}, {"cell": str(cell.path), "pack": str(pack.path)}, severity)
 
 
-def load_inputs(cell: str | Path, pack: str | Path) -> tuple[CellConfig | None, PackConfig | None, list[Diagnostic]]:
-    """Both files, each checked alone and, when both are good, together; every problem of both in one list."""
+def load_inputs(cell: str | Path, pack: str | Path, perception: str | None = None) -> tuple[CellConfig | None, PackConfig | None, list[Diagnostic]]:
+    """Both files, each checked alone and, when both are good, together (``perception``: the run's, if it
+    overrides the cell's); every problem of both in one list."""
     errors: list[Diagnostic] = []
     c = p = None
     try:
@@ -146,7 +149,7 @@ def load_inputs(cell: str | Path, pack: str | Path) -> tuple[CellConfig | None, 
     except InputError as e:
         errors += e.errors
     if c is not None and p is not None:
-        errors += check_together(c, p)
+        errors += check_together(c, p, perception)
     return c, p, errors
 
 
@@ -229,7 +232,7 @@ def load_run_inputs(opts) -> tuple[CellConfig, PackConfig]:
     problems = option_problems(opts)
     if problems:
         raise ConfigError("\n".join(f"error: {m}" for m in problems))
-    cell, pack, errors = load_inputs(opts.cell, opts.pack)
+    cell, pack, errors = load_inputs(opts.cell, opts.pack, opts.perception)
     if errors:
         raise InputError(errors + tree_errors(opts, cell))
     assert cell is not None and pack is not None

@@ -366,6 +366,29 @@ def _arms_at_home(cell: CellConfig) -> tuple[int, list[tuple[str, int, int]]]:
     return _ARM_CLIENTS[key]
 
 
+def perception_class_problems(pack: PackConfig, perception: str) -> list[Problem]:
+    """Classes of the pack that learned perception has no output for, one problem each at its first object:
+    such objects are taken for another class (and put in its bin) or not seen at all. Why: a user's pack with a
+    bus bar, a bin for it in the cell, and the cell's learned perception ran to SUCCESS with the bar in a cable
+    bin."""
+    from ..perception.classes import LEARNED_CLASSES
+
+    if perception != "learned":
+        return []
+    out, seen = [], set()
+    for i, o in enumerate(pack.objects):
+        if o.object_class in LEARNED_CLASSES or o.object_class in seen:
+            continue
+        seen.add(o.object_class)
+        members = [x.name for x in pack.objects if x.object_class == o.object_class]
+        out.append(Problem("pack", ("objects", i, "class"),
+                           f"learned perception knows no class '{o.object_class}' ({len(members)} object{'s' if len(members) > 1 else ''}: "
+                           f"{', '.join(members[:4])}{', ...' if len(members) > 4 else ''}): it would take such objects for another class or miss them",
+                           f"its network was trained on {', '.join(LEARNED_CLASSES)}; run with --perception oracle "
+                           f"(or `perception: oracle` in the cell)"))
+    return out
+
+
 def home_clearance_problems(cell: CellConfig, pack: PackConfig) -> list[Problem]:
     """Arms resting at home must clear the tray and the cover (the shoulder's side offset reaches 0.25 m from the
     base, at tray height): checked on the arms' own collision shapes, in a PyBullet client kept per arm layout."""

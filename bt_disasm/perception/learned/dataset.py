@@ -34,11 +34,12 @@ from typing import Callable, Iterator
 import numpy as np
 from bt_disasm.sim._pybullet import p
 
+from bt_disasm.perception.classes import LEARNED_CLASSES
 from bt_disasm.config import CameraConfig, CellConfig, ObjectSpec, PackConfig, load_cell, load_pack
 from bt_disasm.sim.kinematics import matrix_from_quat, pose_matrix, quat_from_matrix, rot_z, tool_down_rotation
 from bt_disasm.sim.world import World
 
-CLASSES = ("battery_top", "screw", "cable", "plate", "battery_module", "leaf_cell")
+CLASSES = LEARNED_CLASSES
 ROBOT_ID = 255
 DEPTH_SCALE = 1e-4  # metres per depth unit on disk
 FAR_AWAY = (0.0, 6.0, -3.0)  # removed objects are parked here, out of every view
