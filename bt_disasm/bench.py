@@ -412,46 +412,59 @@ def _load_cells(given: list[str]) -> tuple[list[tuple[str, str, int]], list[str]
 
 
 def _check_inputs(args, packs: list[str], configs) -> list[str]:
-    """Every pack in every cell the bench will use, each tree against each cell (and each pack's zones), the
-    planner and the output path: all problems at once."""
+    return input_problems(configs, packs, out=Path(args.out or DEFAULT_OUT), planner=args.planner, perception=args.perception,
+                          weights=args.weights)
+
+
+def input_problems(configs, packs: list[str], *, out: Path, planner: str | None, perception: str | None,
+                   weights: str | None = None) -> list[str]:
+    """Every pack in every cell the episodes will use, each tree against each cell (and each pack's zones), the
+    planner, the weights and the output path: all problems at once, before hours of episodes (bench, soak)."""
     from types import SimpleNamespace
 
     from .resources import resolve_named
     from .validation import InputError, check_together, load_cell_checked, load_pack_checked, tree_errors, tree_pack_errors
     from .validation.options import output_problem, weights_option_problem
 
-    out: list[str] = []
-    try:
-        resolve_named(args.tree, "trees")
-    except FileNotFoundError as e:
-        out.append(f"error: --tree {args.tree}: {e}")
-    problem = output_problem(Path(args.out or DEFAULT_OUT), "--out")
+    msgs: list[str] = []
+    pairs = sorted({(c.tree, c.cell) for c in configs})
+    for tree in sorted({t for t, _ in pairs}):
+        try:
+            resolve_named(tree, "trees")
+        except FileNotFoundError as e:
+            msgs.append(f"error: --tree {tree}: {e}")
+    problem = output_problem(out, "--out")
     if problem:
-        out.append(f"error: {problem}")
-    if args.planner is not None:
+        msgs.append(f"error: {problem}")
+    if planner is not None:
         from .planning.ompl_planner import available_planners
 
-        if args.planner not in available_planners():
-            out.append(f"error: --planner {args.planner}: unknown (available: {', '.join(available_planners())})")
-    problem = weights_option_problem(args.weights, args.perception)
+        if planner not in available_planners():
+            msgs.append(f"error: --planner {planner}: unknown (available: {', '.join(available_planners())})")
+    problem = weights_option_problem(weights, perception)
     if problem:
-        out.append(f"error: {problem}")
-    pairs = sorted({(c.tree, c.cell) for c in configs})
-    cells = {c: load_cell_checked(c) for c in sorted({c for _, c in pairs})}
+        msgs.append(f"error: {problem}")
+    cells = {}
+    for c in sorted({c for _, c in pairs}):
+        try:
+            cells[c] = load_cell_checked(c)
+        except InputError as e:
+            msgs += [str(d) for d in e.errors]
+    pairs = [(t, c) for t, c in pairs if c in cells]
     for tree, c in pairs:
         opts = SimpleNamespace(tree=tree, cell=c, plugins=(), overrides={}, include_paths=())
-        out += [str(d) for d in tree_errors(opts, cells[c]) if str(d) not in out]  # one tree on two cells: once
+        msgs += [str(d) for d in tree_errors(opts, cells[c]) if str(d) not in msgs]  # one tree on two cells: once
     for name in packs:
         try:
             pack = load_pack_checked(name)
         except InputError as e:
-            out += [str(d) for d in e.errors]
+            msgs += [str(d) for d in e.errors]
             continue
         for cell in cells.values():
-            out += [str(d) for d in check_together(cell, pack, args.perception)]
+            msgs += [str(d) for d in check_together(cell, pack, perception)]
         for tree, c in pairs:
-            out += [str(d) for d in tree_pack_errors(tree, [r.name for r in cells[c].robots], pack) if str(d) not in out]
-    return out
+            msgs += [str(d) for d in tree_pack_errors(tree, [r.name for r in cells[c].robots], pack) if str(d) not in msgs]
+    return msgs
 
 
 def write_pictures(results: list[dict], summary: dict, out: Path) -> list[Path]:

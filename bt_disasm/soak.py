@@ -17,7 +17,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from .bench import Config, _per_pack_ratio, run_bench
+from .bench import Config, _per_pack_ratio, input_problems, run_bench
 
 FAULTY, FAULT_FREE = "with faults", "fault-free"
 KINDS = ("grasp", "slip", "detect", "robot_down")
@@ -122,6 +122,12 @@ def _cmd(args) -> int:
     configs = [Config(FAULTY, args.tree, args.cell, args.faults)] if spec.active else []
     if not spec.active or not args.no_baseline:
         configs.append(Config(FAULT_FREE, args.tree, args.cell, None))
+    problems = input_problems(configs, list(dict.fromkeys(pack for pack, _ in eps)), out=Path(args.out), planner=args.planner,
+                              perception=args.perception)
+    if problems:  # before the first episode: a tree error used to end the soak in a worker's traceback
+        for m in problems:
+            err.print(m, style="red", markup=False, highlight=False, soft_wrap=True)
+        return 2
     tasks = [(c, seed, 1.0, args.planner, args.perception, pack, False) for c in configs for pack, seed in eps]
     t0 = time.perf_counter()
     results = run_bench([], [1.0], args.jobs, args.planner, configs, perception=args.perception, tasks=tasks)

@@ -52,3 +52,13 @@ def test_soak_refuses_bad_input(capsys):
     assert main(["soak", "--episodes", "0"]) == 2
     assert main(["soak", "--faults", "robot_down=nobody@1"]) == 2
     assert "nobody" in capsys.readouterr().err
+
+
+def test_soak_refuses_a_bad_tree_at_its_line_before_the_first_episode(capsys, tmp_path):
+    # it used to run the episodes, and the first one ended the soak in a worker's traceback
+    tree = tmp_path / "mine.yaml"
+    tree.write_text("trees:\n  Main:\n    Sequence:\n      children:\n        - Perceive: {robot: \"{robot}\", colour: red}\n")
+    assert main(["soak", "--tree", str(tree), "--episodes", "2", "--out", str(tmp_path / "soak.json")]) == 2
+    err = capsys.readouterr().err
+    assert f"{tree}:5:40: error: 'Perceive' has no port or argument 'colour'" in err and "Traceback" not in err
+    assert not (tmp_path / "soak.json").exists()
