@@ -62,6 +62,21 @@ class BinConfig:
     robot: str
 
 
+# The shipped cells' home posture for a base turned towards the cell's origin (the pack's place): camera over the
+# tray, the arm clear of it. Every shipped cell uses it as it is.
+HOME_POSTURE = (2.4593, -2.2921, 1.7499, -1.0286, -1.5708, -2.253)
+
+
+def default_home_q(base_xyz, base_yaw: float) -> tuple[float, ...]:
+    """A robot's home when its cell file gives no ``home_q``: :data:`HOME_POSTURE` with the shoulder pan turned
+    by how far the base's heading is from the cell's origin. Why: a user placing robots should not have to work
+    out joint angles; the shipped and the users' cells so far all point this posture at the origin."""
+    x, y = float(base_xyz[0]), float(base_xyz[1])
+    off = 0.0 if math.hypot(x, y) < 1e-9 else math.atan2(-y, -x) - base_yaw
+    off = (off + math.pi) % (2 * math.pi) - math.pi
+    return (HOME_POSTURE[0] + off, *HOME_POSTURE[1:])
+
+
 @dataclass(frozen=True)
 class RobotConfig:
     name: str
@@ -275,13 +290,15 @@ def cell_from_data(data: Any, path: Path) -> CellConfig:
     robots = []
     for i, rd in enumerate(r.get("robots", kind=list)):
         rr = r.sub(f"robots[{i}]", rd)
-        home = rr.vec("home_q", 6)
         park = rr.vec("park_q", 6) if "park_q" in rd else None
+        base_xyz = rr.vec("base_xyz", 3)
+        base_yaw = math.radians(float(rr.get("base_yaw_deg", 0.0, (int, float))))
+        home = rr.vec("home_q", 6) if "home_q" in rd else default_home_q(base_xyz, base_yaw)
         robots.append(
             RobotConfig(
                 name=rr.get("name", kind=str),
-                base_xyz=rr.vec("base_xyz", 3),
-                base_yaw=math.radians(float(rr.get("base_yaw_deg", 0.0, (int, float)))),
+                base_xyz=base_xyz,
+                base_yaw=base_yaw,
                 home_q=home,
                 color=tuple(rr.get("color", [50, 110, 200], list)),  # type: ignore[arg-type]
                 park_q=park,

@@ -45,9 +45,26 @@ def test_cell_completes_the_pack(tmp_path, cell):
 USER_CELLS = Path(__file__).resolve().parent / "data" / "user_cells"
 
 
-@pytest.mark.parametrize("name", ["right_angle_x2", "tee_x3", "turned_x2"])
+@pytest.mark.parametrize("name", ["right_angle_x2", "tee_x3", "turned_x2", "side_by_side_no_home_x2"])
 def test_a_cell_nobody_tuned_for_completes_a_generated_pack(name):
-    # cells a user might write: the four-robot cell without two robots (a right angle) or one (a T), and the
-    # two-robot cell turned a quarter turn (across the pack's long side)
+    # cells a user might write: the four-robot cell without two robots (a right angle) or one (a T), the
+    # two-robot cell turned a quarter turn (across the pack's long side), and two robots side by side with no
+    # home_q at all
     r = run_episode(RunOptions(cell=str(USER_CELLS / f"{name}.yaml"), pack="generated:100", perception="oracle", time_limit_s=300.0))
     assert r["removed"] == r["in_correct_bin"] == r["total"] and r["collisions"] == 0 and r["stall"] is None
+
+
+def test_a_robot_without_home_q_gets_the_shipped_posture_turned_towards_the_cells_origin():
+    from bt_disasm.config import HOME_POSTURE, default_home_q
+    from bt_disasm.validation import load_inputs
+
+    # every shipped cell's home is that posture (their bases face the origin, to within 0.02 degrees)
+    for name in ("ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4"):
+        for r in load_cell(name).robots:
+            assert default_home_q(r.base_xyz, r.base_yaw) == pytest.approx(r.home_q, abs=4e-4)
+    # two robots side by side, both facing +x, 0.36 m off the pack's axis: each shoulder turned towards the origin
+    cell = USER_CELLS / "side_by_side_no_home_x2.yaml"
+    a, b = load_cell(cell).robots
+    assert a.home_q[0] == pytest.approx(HOME_POSTURE[0] - 0.5261, abs=1e-3) and b.home_q[0] == pytest.approx(HOME_POSTURE[0] + 0.5261, abs=1e-3)
+    assert a.home_q[1:] == b.home_q[1:] == HOME_POSTURE[1:]
+    assert load_inputs(cell, "nissan_env200")[2] == []

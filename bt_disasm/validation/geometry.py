@@ -405,9 +405,12 @@ def home_clearance_problems(cell: CellConfig, pack: PackConfig) -> list[Problem]
     out = []
     for i, (name, body, _) in enumerate(bodies):
         if p.getClosestPoints(body, tray, HOME_CLEARANCE_M, physicsClientId=c):
+            given = cell.source is None or ("robots", i, "home_q") in cell.source.values
+            hint = ("turn its shoulder (home_q[0]) away from the pack, or move the base" if given else
+                    "its home is the shipped posture turned towards the cell's origin (no home_q given): move the base "
+                    "farther from the pack, or give a home_q")
             out.append(Problem("cell", ("robots", i, "home_q"),
-                               f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover",
-                               "turn its shoulder (home_q[0]) away from the pack, or move the base"))
+                               f"{cell.name}'s {name} at home comes within {HOME_CLEARANCE_M * 100:.0f} cm of the tray or the cover", hint))
     p.removeBody(tray, physicsClientId=c)
     return out
 

@@ -161,7 +161,7 @@ def check_cell(src: Source) -> None:
 
     for i, rd in enumerate(robots or []):
         p = ("robots", i)
-        r = c.mapping(p, rd, ROBOT_KEYS, ("name", "base_xyz", "home_q"))
+        r = c.mapping(p, rd, ROBOT_KEYS, ("name", "base_xyz"))
         if r is None:
             continue
         if "name" in r and c.string((*p, "name"), r["name"]):
