@@ -294,6 +294,9 @@ def _generate(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     err = Console(stderr=True, emoji=False)
+    if args.seed < 0:  # numpy's seeding raised a ValueError traceback
+        err.print(f"error: --seed {args.seed}: a pack's seed is a whole number >= 0", style="red", markup=False)
+        return 2
     try:
         data = generate_pack_data(args.seed)
     except PackGenerationError as e:
@@ -329,7 +332,8 @@ def _check(args: argparse.Namespace) -> int:
             err.print(str(d), markup=False, highlight=False, soft_wrap=True)
         return 2
     cells = shipped_cells()
-    errors = [d for cell in cells for d in check_together(cell, pack)]
+    # a problem of the pack alone (a class learned perception cannot tell) comes once, not once per cell
+    errors = list({str(d): d for cell in cells for d in check_together(cell, pack)}.values())
     for d in errors:
         err.print(str(d), markup=False, highlight=False, soft_wrap=True)
     if not errors:

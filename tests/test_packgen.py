@@ -60,6 +60,9 @@ def test_pack_generate_writes_a_file_that_loads_as_the_same_pack(tmp_path, capsy
     assert from_file.yaw == generated.yaw and from_file.origin == generated.origin
     assert main(["pack", "check", str(out)]) == 0
     assert main(["pack", "generate", "--seed", "107", "--out", str(tmp_path)]) == 2  # a folder: refused
+    capsys.readouterr()
+    assert main(["pack", "generate", "--seed", "-3"]) == 2  # numpy's seeding raised a traceback
+    assert "--seed -3: a pack's seed is a whole number >= 0" in capsys.readouterr().err
 
 
 def test_the_checks_catch_overlaps_cycles_reach_and_a_tray_on_a_bin(packs, cells):
