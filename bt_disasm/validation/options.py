@@ -37,6 +37,13 @@ def option_problems(opts: RunOptions) -> list[str]:
         _range("--stall-after", opts.stall_s, lo=0, note=" (sim seconds)"),
     ]
     msgs = [m for m in out if m]
+    if opts.faults:
+        from ..faults.spec import FaultSpec, FaultSpecError
+
+        try:
+            FaultSpec.parse(opts.faults)
+        except FaultSpecError as e:
+            msgs.append(str(e) if str(e).startswith("--faults") else f"--faults {opts.faults}: {e}")
     problem = weights_option_problem(opts.weights, opts.perception)
     if problem:
         msgs.append(problem)

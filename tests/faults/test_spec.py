@@ -82,3 +82,11 @@ def test_robots_down_accessor():
     assert robots_down({"faults": {"robots_down": {"ur10_2": 31.2}}}) == {"ur10_2"}
     assert robots_down({"faults": {"robots_down": {}}}) == set()
     assert robots_down({}) == set()
+
+
+def test_a_run_with_a_bad_faults_option_is_refused_before_anything_is_built(capsys):
+    # the message used to come from deep in the episode, without the option it was about
+    from bt_disasm.cli import main
+
+    assert main(["run", "--faults", "grasp=2", "--no-rrd", "--quiet"]) == 2
+    assert "error: --faults grasp=2: grasp should be a probability in [0, 1], got 2.0" in capsys.readouterr().err
