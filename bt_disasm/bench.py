@@ -35,15 +35,6 @@ class Config:
 ALTERNATING = "alternating (paper)"
 DEFAULT_TREE = "disassembly"
 SHIPPED_CELLS = ("ur10_x1", "ur10_x2", "ur10_x3", "ur10_x4")
-CONFIGS = (
-    Config(ALTERNATING, "paper_alternating", "ur10_x2"),
-    Config("concurrent, 1 robot", DEFAULT_TREE, "ur10_x1"),
-    Config("concurrent, 2 robots", DEFAULT_TREE, "ur10_x2"),
-    Config("concurrent, 3 robots", DEFAULT_TREE, "ur10_x3"),
-    Config("concurrent, 4 robots", DEFAULT_TREE, "ur10_x4"),
-)
-
-
 def config_label(tree: str, cell: str, cell_name: str, robots: int) -> str:
     """``concurrent, 2 robots`` for the shipped tree on a shipped cell; a tree of the user's goes by its file's
     stem, a cell of the user's by its name and robot count (``mine, pentagon_x5 (5 robots)``)."""
@@ -62,6 +53,9 @@ def bench_configs(tree: str, cells: list[tuple[str, str, int]], keep: set[int] |
             out.append(Config(config_label(tree, cell, name, robots), tree, cell))
     return tuple(out)
 
+
+# the default benchmark: "alternating (paper)", then "concurrent, 1 robot" .. "concurrent, 4 robots"
+CONFIGS = bench_configs(DEFAULT_TREE, [(c, c, n) for n, c in enumerate(SHIPPED_CELLS, 1)])
 
 DEFAULT_PACK = "nissan_env200"
 DEFAULT_OUT = "runs/bench.json"
@@ -357,7 +351,8 @@ def _cmd(args) -> int:
             return 2
         keep = {int(x) for x in args.robots.split(",")}
     configs = bench_configs(args.tree, cells, keep)
-    problems = _check_inputs(args, packs, configs)  # before hours of episodes, not after
+    problems = input_problems(configs, packs, out=Path(args.out or DEFAULT_OUT), planner=args.planner, perception=args.perception,
+                              weights=args.weights)  # before hours of episodes, not after
     if problems:
         for m in problems:
             err.print(m, style="red", markup=False, highlight=False, soft_wrap=True)
@@ -404,16 +399,11 @@ def _load_cells(given: list[str]) -> tuple[list[tuple[str, str, int]], list[str]
     for c in dict.fromkeys(given):
         try:
             cfg = load_cell_checked(c)
-        except (InputError, FileNotFoundError) as e:
-            problems += [str(d) for d in e.errors] if isinstance(e, InputError) else [f"error: --cells {c}: {e}"]
+        except InputError as e:  # a missing file too, at FILE:1:1
+            problems += [str(d) for d in e.errors]
             continue
         cells.append((c, cfg.name, len(cfg.robots)))
     return cells, problems
-
-
-def _check_inputs(args, packs: list[str], configs) -> list[str]:
-    return input_problems(configs, packs, out=Path(args.out or DEFAULT_OUT), planner=args.planner, perception=args.perception,
-                          weights=args.weights)
 
 
 def input_problems(configs, packs: list[str], *, out: Path, planner: str | None, perception: str | None,
