@@ -1,4 +1,5 @@
-"""Drop: release over the bin of the object's class, mark the object removed, release reservations."""
+"""Drop: release over a bin (the object's class's, after PlanMove goal: drop), mark the object removed, release
+reservations; FAILURE, holding on, when the tool is over no bin."""
 
 from __future__ import annotations
 
@@ -30,9 +31,14 @@ class Drop(DisasmBehaviour):
         if self._until is not None:
             return py_trees.common.Status.SUCCESS if self.now >= self._until else py_trees.common.Status.RUNNING
         sv, robot = self.sv, self.robot
-        name = sv.grippers[robot].release(clear_m=RELEASE_CLEAR_M)  # clear of the cup: it falls, not hangs
-        if name is None:
+        if sv.grippers[robot].held is None:
             return self.fail("nothing held")
+        tool = sv.world.link_pose(robot, "tool_link")[0]
+        if sv.cell.bin_at(float(tool[0]), float(tool[1])) is None:
+            # a tree with no move to the bin released a cover over the pack: it fell on what it had covered,
+            # was counted removed, and the run ended SUCCESS with 1 of 5 objects out
+            return self.fail("not over a bin: nothing released (move there first: PlanMove goal: drop)")
+        name = sv.grippers[robot].release(clear_m=RELEASE_CLEAR_M)  # clear of the cup: it falls, not hangs
         target = self.get_input("target")
         self.objects.set_state(target, TrackState.REMOVED, robot)
         self.objects_written()
@@ -40,7 +46,6 @@ class Drop(DisasmBehaviour):
         sv.motion.scene.detach(robot)
         sv.reservations.release_claims(robot, self.now)
         sv.reservations.release_zones(robot, self.now, at_home=False)
-        tool = sv.world.link_pose(robot, "tool_link")[0]
         sv.removals.dropped(robot, self.now, (float(tool[0]), float(tool[1])), self.objects.tracks[target].height_m)
         sv.log("INFO", f"{robot} dropped {name}")
         self._until = self.now + self.get_input("settle_s")

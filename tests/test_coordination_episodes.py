@@ -166,3 +166,17 @@ def test_a_tree_without_reserve_zone_reports_who_removed_each_object_and_when(tm
         assert o["robot"] in ("ur10_1", "ur10_2") and 0 <= o["t_start"] < o["t_grasp"] < o["t_drop"], o
     assert r["makespan_s"] == max(o["t_drop"] for o in r["objects"]) > 0
     assert sum(rb["objects"] for rb in r["robots"].values()) == 5
+
+
+def test_a_tree_that_never_moves_to_a_bin_keeps_hold_and_its_stall_says_why(tmp_path):
+    # Drop released the cover over the pack: it fell back on what it had covered, was counted removed, and the
+    # run ended SUCCESS with 1 of 5 objects out. Drop now fails over no bin, and the robot keeps hold.
+    simple = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
+    tree = tmp_path / "no_bin_move.yaml"
+    tree.write_text("".join(line for line in simple.read_text().splitlines(keepends=True) if "goal: drop" not in line))
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:311", perception="oracle", seed=0, time_limit_s=300.0,
+                               stall_s=15.0))
+    assert r["status"] == "FAILURE" and r["removed"] == 0 and r["stall"] is not None
+    (held,) = [o for o in r["objects"] if o["held_by"]]
+    assert held["name"] == "Battery_Top" and held["reason"] == "held"
+    assert "not over a bin: nothing released" in r["stall"]["message"]
