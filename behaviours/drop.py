@@ -14,7 +14,7 @@ from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
 
 class Drop(DisasmBehaviour):
     """Releases, then stays still for ``settle_s`` of sim time (the vacuum vents and the object falls clear
-    of the cup before the arm moves on)."""
+    of the cup before the arm moves on). FAILURE, still holding, when the tool is over no bin."""
 
     INPUT_PORTS = {
         "robot": ROBOT_PORT,
