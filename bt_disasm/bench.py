@@ -315,6 +315,10 @@ def _cmd(args) -> int:
     if args.address and args.engine != "ray":
         err.print("error: --address needs --engine ray", style="red", markup=False)
         return 2
+    if args.paper and (args.tree != DEFAULT_TREE or args.cells or args.robots):
+        err.print("error: --paper runs the paper's cell and its two trees; --tree, --cells and --robots do not apply to it",
+                  style="red", markup=False, soft_wrap=True)
+        return 2
     try:
         if args.paper:
             from .paper import run_paper

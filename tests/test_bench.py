@@ -84,6 +84,8 @@ def test_a_bad_tree_or_cell_is_refused_with_its_line_before_the_first_episode(ca
     assert f"{tmp_path / 'no_cell.yaml'}:1:1: error: no cell file" in capsys.readouterr().err
     assert main(["bench", "--tree", str(tree), "--robots", "2", "--packs", "generated:100"]) == 2
     assert f"{tree}:5:40: error: 'Perceive' has no port or argument 'colour'" in capsys.readouterr().err
+    assert main(["bench", "--paper", "--tree", str(tree)]) == 2
+    assert "--tree, --cells and --robots do not apply to it" in capsys.readouterr().err
 
 
 def test_bench_runs_the_users_tree(tmp_path):
