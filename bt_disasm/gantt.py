@@ -8,7 +8,6 @@ the commands that draw.
 from __future__ import annotations
 
 import re
-
 from pathlib import Path
 
 from .activity import ACTIVITY_COLORS, KINDS
