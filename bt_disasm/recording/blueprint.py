@@ -79,7 +79,11 @@ def make_blueprint(
         rrb.Tabs(activity, tree, tree_log, events, activity_log, active_tab=0),
         row_shares=[3, 2],
     )
-    if cameras:
+    if len(cameras) > 2:
+        # three or more cameras in one column left each image a thumbnail (five robots: 150 px wide); two columns
+        rows = (len(cameras) + 1) // 2
+        right = rrb.Vertical(rrb.Grid(*(_camera_views(c) for c in cameras), grid_columns=2), metrics, row_shares=[rows, 1])
+    elif cameras:
         right = rrb.Vertical(*(_camera_views(c) for c in cameras), metrics)
     else:
         right = rrb.Vertical(metrics)
