@@ -46,8 +46,9 @@ class ReleaseReservations(DisasmBehaviour):
 
 
 class WorkRemains(DisasmBehaviour):
-    """SUCCESS while objects are known and not removed, or while another robot still moves (it may uncover
-    more); FAILURE when the pack looks empty and every arm is at rest."""
+    """SUCCESS while objects are known and not removed, while another robot still moves (it may uncover
+    more), or while another robot has not found the work done too (it may need this one to yield); FAILURE when
+    the pack looks empty, every arm is at rest and every robot still up says so."""
 
     BT_NODE_KIND = "Condition"
 
@@ -65,6 +66,10 @@ class WorkRemains(DisasmBehaviour):
             return py_trees.common.Status.SUCCESS
         now = sv.world.time
         if any(r.controller.busy_until > now for n, r in sv.world.robots.items() if n != self.robot):
+            return py_trees.common.Status.SUCCESS
+        others = self.coordinator.no_work_left(self.robot)
+        if others:  # they may still need this robot out of their way: it stops when they do
+            self.feedback_message = f"no work left; waits for {', '.join(others)} to find the same"
             return py_trees.common.Status.SUCCESS
         return py_trees.common.Status.FAILURE
 

@@ -44,6 +44,7 @@ class Coordinator:
     failed_at: dict[str, bytes] = field(default_factory=dict)  # robot -> the start from which it last failed to reach a target
     held_down: set[int] = field(default_factory=set)  # tracks a cup sealed on that would not come up, until something is removed
     _removed: int = 0  # objects removed at the last update (a change ends the targets given up)
+    out_of_work: set[str] = field(default_factory=set)  # robots that found no work left and have not moved since
 
     def __post_init__(self) -> None:
         if self.watchdog is None:
@@ -60,6 +61,15 @@ class Coordinator:
         self.graph.clear(robot)
         self.refreshed.pop(robot, None)
         self.last_commit[robot] = now
+        self.out_of_work.discard(robot)
+
+    def no_work_left(self, robot: str) -> list[str]:
+        """``robot`` found no work left; the robots still up that have not found the same (empty: all may stop).
+        Why: a robot whose tree ends stands where it stopped for good and cannot yield any more. On a pack none
+        of it was tuned on, the alternating tree's ur10_1 found the last cell given up and ended at home; ur10_2
+        then tried the cell again, and ur10_1's arm stood in the way of its descent until the watchdog."""
+        self.out_of_work.add(robot)
+        return [r for r in self.robots if r not in self.out_of_work and r not in self.down]
 
     def grasped(self, robot: str) -> None:
         self.grasps[robot] = self.grasps.get(robot, 0) + 1

@@ -188,3 +188,14 @@ def test_failures_to_reach_from_elsewhere_than_home_do_not_count_towards_leaving
     for k in range(10):
         co.hold_off("ur10_2", 9, 2.0 + 4 * k, blocked=False, from_home=False)  # wound round at a bin
     assert not co.left_to_down(9, ["ur10_2"])
+
+
+def test_a_robot_out_of_work_stops_only_when_every_robot_still_up_is_too():
+    # a robot whose tree ends stands where it stopped and cannot yield: on generated:156 the alternating tree's
+    # ur10_1 ended at home while ur10_2 went on, and ur10_1's arm stood in ur10_2's way until the watchdog
+    c = Coordinator(CoordinationParams(), ("ur10_1", "ur10_2", "ur10_3"))
+    c.robot_down("ur10_3", 0.0)
+    assert c.no_work_left("ur10_1") == ["ur10_2"]
+    c.committed("ur10_1", 1.0)  # it moves again (told to yield, or new work): it is no longer out of work
+    assert c.no_work_left("ur10_2") == ["ur10_1"]
+    assert c.no_work_left("ur10_1") == []  # both say so, the downed robot does not count: all may stop
