@@ -180,3 +180,11 @@ def test_a_tree_that_never_moves_to_a_bin_keeps_hold_and_its_stall_says_why(tmp_
     (held,) = [o for o in r["objects"] if o["held_by"]]
     assert held["name"] == "Battery_Top" and held["reason"] == "held"
     assert "not over a bin: nothing released" in r["stall"]["message"]
+
+
+def test_a_robot_out_of_work_does_not_stop_in_the_way_of_one_still_working():
+    # generated:156, the paper's alternating tree: ur10_1 found the last cell given up and its tree ended at home;
+    # ur10_2 tried the cell again, blocked by ur10_1's arm until the watchdog (20/21). Robots now stop together.
+    r = run_episode(RunOptions(tree="paper_alternating", cell="ur10_x2", pack="generated:156", perception="oracle", seed=0, time_limit_s=400.0))
+    assert r["stall"] is None and r["collisions"] == 0
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 21
