@@ -175,7 +175,7 @@ def test_a_tree_that_never_moves_to_a_bin_keeps_hold_and_its_stall_says_why(tmp_
     tree = tmp_path / "no_bin_move.yaml"
     tree.write_text("".join(line for line in simple.read_text().splitlines(keepends=True) if "goal: drop" not in line))
     r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:311", perception="oracle", seed=0, time_limit_s=300.0,
-                               stall_s=15.0))
+                               stall_s=6.0))
     assert r["status"] == "FAILURE" and r["removed"] == 0 and r["stall"] is not None
     (held,) = [o for o in r["objects"] if o["held_by"]]
     assert held["name"] == "Battery_Top" and held["reason"] == "held"
