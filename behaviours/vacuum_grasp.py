@@ -220,5 +220,5 @@ class VacuumGrasp(DisasmBehaviour):
         twist[:3, :3] = up[:3, :3] @ Rz
         self._twist = twist
         self._phase = "lift"
-        # straight up out of its resting place: the held object cannot hit what it rested on
-        self._start(lambda: sv.motion.cartesian(robot, [up], frozenset(), "lift", check_held=False), "lift")
+        # straight up out of its resting place, the way the cup came down (pick.lift)
+        self._start(lambda: pick.lift(sv.motion, sv.cell, sv.pack, self.objects, robot, tr, self.params.hover_m), "lift")

@@ -60,6 +60,19 @@ def lift_pose(cell, pack, T: np.ndarray) -> np.ndarray:
     return up
 
 
+def lift(motion, cell, pack, model, robot: str, track, hover_m: float):
+    """The lift after a grasp: straight up from where the cup is to the lift height (``lift_pose``), as a
+    Cartesian trajectory. What the robot holds is not checked (it cannot hit what it rested on), and the arm may
+    pass what its descent was let pass (``stack_bodies``: it goes back up the way it came down).
+    Why: a look took part of a cable for a plate above it, overlapping the cable; the descent went through that
+    phantom as through what lies under a target, but the lift was checked against it, was "in collision" at its
+    first step, and the cable stayed on the cup in the pack: every later plan started in collision until the
+    watchdog (the simple tree, x2, generated:183)."""
+    T = motion.scene.arms[robot].kin.tool_pose(motion.start_q(robot))
+    ignore = stack_bodies(motion, model, track, hover_m)
+    return motion.cartesian(robot, [lift_pose(cell, pack, T)], ignore, "lift", check_held=False)
+
+
 def grasp_pose(track, T_above: np.ndarray, hover_m: float) -> np.ndarray:
     """The tool pose at the grasp, ``hover_m`` over the perceived top face: straight below ``T_above`` when
     that is over one of ``pregrasp_points`` (the centre, or a point off it), else over the face's centre."""

@@ -126,3 +126,47 @@ def test_the_grasp_goes_straight_down_from_a_pregrasp_off_centre_and_to_the_cent
     assert np.allclose(grasp_pose(t, above, HOVER)[:3, 3], [0.21, -0.1, 0.022])
     above[:3, 3] = [0.5, 0.3, 0.4]  # not over the cell (a tree that grasps without a pregrasp)
     assert np.allclose(grasp_pose(t, above, HOVER)[:3, 3], [0.2, -0.1, 0.022])
+
+
+@pytest.fixture()
+def cell_motion():
+    from bt_disasm.config import load_cell, load_pack
+    from bt_disasm.planning.motion import MotionOptions, MotionService
+    from bt_disasm.planning.scene import PlanningScene
+    from bt_disasm.sim.world import World
+
+    cell, pack = load_cell("ur10_x2"), load_pack("nissan_env200")
+    world = World(cell, pack)
+    scene = PlanningScene(world.fixtures, [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in cell.robots], floor_z=0.01)
+    model = WorldModel((-0.33, -0.23, 0.0), (0.33, 0.23, 0.15))
+    yield cell, pack, model, MotionService(world, scene, model, MotionOptions(), seed=0)
+    scene.close()
+    world.close()
+
+
+def test_the_lift_goes_back_up_past_what_the_descent_was_let_pass(cell_motion):
+    # generated:183: a look took part of a cable for a plate 12 mm above it, overlapping it. The descent passes
+    # through it (what overlaps a target counts as its stack); the lift must too, or the cable stays on the cup
+    from bt_disasm.planning.errors import MotionError
+    from bt_disasm.planning.pick import lift, lift_pose, stack_bodies
+    from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
+    from bt_disasm.worldmodel import TrackState
+
+    cell, pack, model, motion = cell_motion
+    target = Track(1, "cable", np.array([-0.05, 0.05, 0.07]), (-0.05, 0.05, 0.15, 0.03, 0.0), 0.07, 1.0, 0.0, 0.0)
+    phantom = Track(2, "plate", np.array([-0.05, 0.05, 0.082]), (-0.05, 0.05, 0.12, 0.05, 0.0), 0.082, 1.0, 0.0, 0.0)
+    model.tracks.update({1: target, 2: phantom})
+    robot = "ur10_1"
+    T = pose_matrix(target.grasp_point + [0, 0, HOVER], tool_down_rotation(0.0))
+    q = motion.ik_goal(robot, [T], motion.start_q(robot), ignore=stack_bodies(motion, model, target, HOVER))
+    motion.controller(robot).truncate(motion.world.time, q)  # the cup is down on the cable
+    model.set_state(1, TrackState.GRASPED, robot)
+    motion.scene.attach(robot, target, q)
+    motion.sync()
+
+    traj = lift(motion, cell, pack, model, robot, target, HOVER)
+    top = motion.scene.arms[robot].kin.tool_pose(traj.positions[-1])
+    assert top[2, 3] == pytest.approx(lift_pose(cell, pack, T)[2, 3], abs=1e-3)
+    assert np.allclose(top[:2, 3], T[:2, 3], atol=1e-3)  # straight up
+    with pytest.raises(MotionError, match="in collision"):  # checked against the phantom, the lift had no way up
+        motion.cartesian(robot, [lift_pose(cell, pack, T)], frozenset(), "lift", check_held=False)
