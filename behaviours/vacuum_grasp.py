@@ -12,6 +12,7 @@ import numpy as np
 import py_trees
 from py_trees.ports import PortInformation
 
+from bt_disasm.perception.payload import ClassWeights
 from bt_disasm.planning import pick
 from bt_disasm.planning.errors import BlockedError, ConflictError, MotionError
 from bt_disasm.sim.urdf import CUP_RADIUS
@@ -145,6 +146,23 @@ class VacuumGrasp(DisasmBehaviour):
                 # arm's whole way out of the pack in time (they time their own moves in right behind it)
                 return py_trees.common.Status.SUCCESS
 
+    def _weigh(self, gripper) -> None:
+        """What the cup lifts weighs as its class should (``perception.payload``); where it cannot be that class
+        and can be only one other, the track takes that class, so the object goes to that class's bin."""
+        tr, sv, robot = self._track, self.sv, self.robot
+        kg = gripper.payload_kg()
+        weights = ClassWeights.from_pack(sv.pack, self.params.payload_tolerance_kg)
+        weighed = weights.weighed_class(tr.object_class, kg)
+        if weighed is None:
+            return
+        if not sv.cell.has_bin(robot, weighed):
+            sv.log("WARN", f"{robot}: {tr.label} weighs {kg:.2f} kg, as a {weighed}, not a {tr.object_class}; {robot} has no bin "
+                           f"for {weighed}: it goes to the {tr.object_class} bin")
+            return
+        sv.log("INFO", f"{robot}: {tr.label} weighs {kg:.2f} kg on the cup, as a {weighed}, not a {tr.object_class}: "
+                       f"it goes to the {weighed} bin")
+        self.objects.reclassify(tr.id, weighed, weights.largest[weighed])
+
     def _on_unseen(self) -> None:
         """The guard stopped the approach on a surface above the target's top: something perception missed lies
         on the target. Back out the way it came; the target is to be looked at again before anyone picks it."""
@@ -202,12 +220,13 @@ class VacuumGrasp(DisasmBehaviour):
             return
         tr = self._track
         tr.object_name = touched
+        self._weigh(gripper)
         T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
         self.objects.set_state(tr.id, TrackState.GRASPED, robot)
         self.objects_written()
         sv.removals.approached(robot, tr.id, tr.object_class, self.now)
-        sv.removals.grasped(robot, touched, self.now)
+        sv.removals.grasped(robot, touched, self.now, tr.object_class)
         self.coordinator.grasped(robot)
         q = sv.motion.start_q(robot)
         sv.motion.scene.attach(robot, tr, q)

@@ -52,10 +52,13 @@ class RemovalLog:
         if cur is None or cur.t_drop is not None:
             self.started(robot, track_id, object_class, t)
 
-    def grasped(self, robot: str, name: str, t: float) -> None:
+    def grasped(self, robot: str, name: str, t: float, object_class: str | None = None) -> None:
+        """``robot`` holds ``name``; ``object_class``: the class it holds it as (its weight may have changed
+        the class it was claimed as)."""
         rec = self._current.get(robot)
         if rec is not None:
             rec.name, rec.t_grasp = name, t
+            rec.object_class = object_class or rec.object_class
 
     def dropped(self, robot: str, t: float, xy: tuple[float, float] | None = None, height_m: float | None = None) -> None:
         rec = self._current.get(robot)

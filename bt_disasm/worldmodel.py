@@ -112,6 +112,9 @@ class Track:
     # tracks that may be this same object seen in part by other views (WorldModel._link_pieces): never claimed
     # by two robots at once
     maybe_same: set[int] = field(default_factory=set)
+    # its class comes from what it weighed on the cup, not from a look (perception.payload): its footprint is
+    # then the class's largest, round the grasp point, and where the object lies under the cup is not known
+    weighed: bool = False
 
     @property
     def long_axis_yaw(self) -> float:
@@ -422,6 +425,16 @@ class WorldModel:
 
     def _felt_empty(self, d: Detection) -> bool:
         return any(math.dist(d.grasp_point[:2], p[:2]) <= r and abs(d.top_z - p[2]) <= LEVEL_M for p, r in self.felt_empty)
+
+    def reclassify(self, track_id: int, object_class: str, size: tuple[float, float]) -> None:
+        """The held track is of ``object_class`` after all (it weighs as one: ``perception.payload``), and as big
+        as ``size`` (long, short side) at most: what was seen of it was a piece, its footprint was the piece's."""
+        tr = self.tracks[track_id]
+        _, _, sx, sy, yaw = tr.footprint
+        tr.object_class = object_class
+        tr.footprint = (float(tr.grasp_point[0]), float(tr.grasp_point[1]), max(size[0], sx, sy), max(size[1], min(sx, sy)), yaw)
+        tr.weighed = True
+        self.version += 1
 
     def set_state(self, track_id: int, state: TrackState, owner: str | None = None) -> None:
         tr = self.tracks[track_id]

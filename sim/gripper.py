@@ -77,6 +77,14 @@ class VacuumGripper:
         a = self.world.attached.get(self.robot)
         return a[0] if a else None
 
+    def payload_kg(self) -> float | None:
+        """What the wrist feels hanging from the cup (kg; None with nothing held): a UR's payload estimate,
+        here the held body's mass, without the estimate's error (``payload.ClassWeights`` allows for it)."""
+        name = self.held
+        if name is None:
+            return None
+        return float(p.getDynamicsInfo(self.world.objects[name].body, -1, physicsClientId=self.world.client)[0])
+
     def sense(self, max_gap: float = SEAL_DISTANCE_M) -> str | None:
         """The object whose surface is nearest the suction cup within ``max_gap`` (the contact sensor); of
         surfaces level with it (within ``LEVEL_M``), the one nearest the cup's axis."""

@@ -50,6 +50,7 @@ class CoordinationParams:
     unseen_margin_m: float = 0.006  # ... that lies this much above the target's perceived top (an unseen object)
     touch_m: float = 0.001  # the descent also stops when the face comes this close to any surface (move until contact);
     # under hover_m, so a face where perception put it is not met early
+    payload_tolerance_kg: float = 0.1  # a held object's weight may be off by this from any of its class's in the pack
     drop_fit_m: float = 0.06  # an object this much narrower than its bin both ways may be dropped a quarter turn round
     clear_margin_m: float = 0.1  # ClearOfPack: added to the tray's footprint
     clear_height_m: float = 0.3  # ClearOfPack: above the tray's top

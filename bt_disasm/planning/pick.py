@@ -221,7 +221,10 @@ def drop_poses(motion, cell, robot: str, track, drop_fit_m: float, earlier: list
     fits either way and the bin has one spot for it)."""
     b = cell.bin_for(robot, track.object_class)
     sx, sy = track.footprint[2:4]
-    spot, several = drop_spot(b, max(sx, sy), min(sx, sy), list(earlier), cell.robot(robot).base_xyz, track.height_m or 0.0)
+    if track.weighed:  # where it lies under the cup is not known: the bin's centre leaves the most room round it
+        spot, several = np.asarray(b.center[:2], dtype=float), False
+    else:
+        spot, several = drop_spot(b, max(sx, sy), min(sx, sy), list(earlier), cell.robot(robot).base_xyz, track.height_m or 0.0)
     # release low over the bin (the cell's clearance above its walls) so nothing bounces out
     point = np.array([spot[0], spot[1], b.size[2] + cell.drop_clearance_m])
     bin_long = 0.0 if b.size[0] >= b.size[1] else np.pi / 2

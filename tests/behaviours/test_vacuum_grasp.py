@@ -74,3 +74,49 @@ def test_a_grasp_on_an_object_held_down_backs_out_keeps_the_track_and_every_robo
     assert ep.services.grippers["ur10_1"].held is None
     assert {o["name"]: o["reason"] for o in report["objects"]}["Cable"] == "held down"
     assert report["collisions"] == 0
+
+
+PIECE_PACK = """
+name: a_cell_and_a_plate
+origin: [0, 0, 0]
+classes: [battery_top, screw, cable, plate, battery_module, leaf_cell]
+tray: {outer: [0.5, 0.4, 0.12], wall: 0.01, floor: 0.01}
+objects:
+  - {name: Cell, class: leaf_cell, size: [0.16, 0.13, 0.0095], xyz: [-0.08, 0.04, 0.01475], mass: 0.3}
+  - {name: Plate, class: plate, size: [0.08, 0.05, 0.005], xyz: [0.12, -0.1, 0.0125], mass: 0.05}
+"""
+
+PUT_AWAY = """
+trees:
+  Main:
+    Sequence:
+      name: put_away
+      memory: true
+      children:
+        - PlanMove: {name: to_pregrasp, robot: ur10_1, goal: pregrasp, target: 99}
+        - VacuumGrasp: {name: grasp, robot: ur10_1, target: 99}
+        - PlanMove: {name: to_bin, robot: ur10_1, goal: drop, target: 99}
+        - Drop: {name: drop, robot: ur10_1, target: 99}
+"""
+
+
+def test_a_piece_of_a_cell_seen_as_a_plate_weighs_as_a_cell_and_goes_to_the_cell_bin(tmp_path):
+    # tests/data/user_packs/tall_stacks.yaml: one look at the last cell of a stack found a 4 x 3 cm "plate" on its
+    # face and nothing else; the cup sealed on the cell and the plate bin got it
+    tree, pack = tmp_path / "put_away.yaml", tmp_path / "pack.yaml"
+    tree.write_text(PUT_AWAY)
+    pack.write_text(PIECE_PACK)
+    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", pack=str(pack), perception="oracle", seed=0, time_limit_s=30.0))
+    try:
+        point = np.array([-0.04, 0.07, 0.0195])  # over a corner of the cell's face
+        ep.services.model.tracks[99] = Track(99, "plate", point, (-0.04, 0.07, 0.04, 0.03, 0.4), 0.0195, 0.7, 0.0, 0.0)
+        report = ep.run()
+        track = ep.services.model.tracks[99]
+    finally:
+        ep.close()
+    assert any("weighs 0.30 kg on the cup, as a leaf_cell, not a plate" in text for _, _, text in report["events"])
+    assert track.object_class == "leaf_cell" and track.weighed
+    assert max(track.footprint[2:4]) >= 0.16  # the planner carries a cell-sized box, not the piece
+    cell = {o["name"]: o for o in report["objects"]}["Cell"]
+    assert cell["in_correct_bin"] and cell["bin"].startswith("cell_bin"), cell
+    assert report["collisions"] == 0
