@@ -45,7 +45,7 @@ class RankTargets(DisasmBehaviour):
 
     def _site(self, name: str) -> RobotSite:
         cell = self.sv.cell
-        return RobotSite(name, cell.robot(name).base_xyz, frozenset(b.object_class for b in cell.bins if b.robot == name))
+        return RobotSite(name, cell.robot(name).base_xyz, frozenset(b.object_class for b in cell.bins if b.serves(name)))
 
     def candidates(self, blocked_count: bool = False) -> list:
         """Targets this robot may take now, best first (``blocked_count``: also those only other robots are

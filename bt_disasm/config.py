@@ -55,11 +55,21 @@ class CameraConfig:
 
 @dataclass(frozen=True)
 class BinConfig:
+    """A bin for one class. ``robot``: the robot that puts objects in it, or several robots (a bin between two
+    arms that both use it); written as a name or a list of names, and omitted, every robot's."""
+
     name: str
     object_class: str
     center: tuple[float, float]
     size: tuple[float, float, float]  # inner x, y and wall height
-    robot: str
+    robot: str | tuple[str, ...]
+
+    @property
+    def robots(self) -> tuple[str, ...]:
+        return (self.robot,) if isinstance(self.robot, str) else tuple(self.robot)
+
+    def serves(self, robot: str) -> bool:
+        return robot in self.robots
 
 
 # The shipped cells' home posture for a base turned towards the cell's origin (the pack's place): camera over the
@@ -121,15 +131,16 @@ class CellConfig:
         raise KeyError(f"no robot '{name}' in cell {self.name} (robots: {', '.join(x.name for x in self.robots)})")
 
     def bin_for(self, robot: str, object_class: str) -> BinConfig:
-        """The robot's own bin for the class (a robot never carries into another robot's bin: that is where
-        the other works)."""
-        mine = [b for b in self.bins if b.object_class == object_class and b.robot == robot]
+        """The robot's bin for the class (a robot never carries into another robot's bin: that is where the
+        other works): of several, one it alone uses before one it shares, then the nearest its base."""
+        mine = [b for b in self.bins if b.object_class == object_class and b.serves(robot)]
         if not mine:
             raise KeyError(f"cell {self.name} has no bin for class '{object_class}' for robot {robot}")
-        return mine[0]
+        base = self.robot(robot).base_xyz
+        return min(mine, key=lambda b: (len(b.robots) > 1, math.dist(b.center, base[:2])))
 
     def has_bin(self, robot: str, object_class: str) -> bool:
-        return any(b.object_class == object_class and b.robot == robot for b in self.bins)
+        return any(b.object_class == object_class and b.serves(robot) for b in self.bins)
 
     def bin_at(self, x: float, y: float) -> BinConfig | None:
         """The bin whose inside is under the point (x, y) in the world frame, or None."""
@@ -310,9 +321,15 @@ def cell_from_data(data: Any, path: Path) -> CellConfig:
     bins = []
     for i, bd in enumerate(r.get("bins", kind=list)):
         br = r.sub(f"bins[{i}]", bd)
-        robot = br.get("robot", names[0], str)
-        if robot not in names:
-            br.fail(f"robot '{robot}' is not in the cell (robots: {', '.join(names)})")
+        # a bin between arms may be theirs together (a list of names); one written without a robot is every robot's
+        robot = br.get("robot", list(names), (str, list))
+        for who in [robot] if isinstance(robot, str) else robot:
+            if who not in names:
+                br.fail(f"robot '{who}' is not in the cell (robots: {', '.join(names)})")
+        if isinstance(robot, list):
+            if not robot:
+                br.fail("robot: an empty list (name the robots that use this bin, or leave robot out: every robot's)")
+            robot = robot[0] if len(robot) == 1 else tuple(robot)
         bins.append(
             BinConfig(
                 name=br.get("name", kind=str),

@@ -259,7 +259,7 @@ def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.8
                                f"the tray of pack {pack.name} covers x {_span(tray[:, 0])}, y {_span(tray[:, 1])} m"))
     reach = reach_report(cell, pack, fraction)
     limit = fraction * UR10_REACH_M
-    bins_of = {c: [b.robot for b in cell.bins if b.object_class == c] for c in pack.classes}
+    bins_of = {c: [r for b in cell.bins if b.object_class == c for r in b.robots] for c in pack.classes}
     no_bin: set[str] = set()
     for i, o in enumerate(pack.objects):
         if any(cell.has_bin(r, o.object_class) for r in reach[o.name]):

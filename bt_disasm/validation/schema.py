@@ -196,7 +196,16 @@ def check_cell(src: Source) -> None:
         if "class" in b:
             c.string((*p, "class"), b["class"])
         if "robot" in b and robot_names:
-            c.string((*p, "robot"), b["robot"], robot_names, hint=f"robots: {', '.join(robot_names)}")
+            # one robot's, or several robots' (a list): a bin between two arms that both use it
+            who = b["robot"]
+            if isinstance(who, list):
+                if not who:
+                    c.error((*p, "robot"), f"{c.field((*p, 'robot'))} is an empty list",
+                            "name the robots that use this bin, or leave robot out: every robot's")
+                for k, name in enumerate(who):
+                    c.string((*p, "robot", k), name, robot_names, hint=f"robots: {', '.join(robot_names)}")
+            else:
+                c.string((*p, "robot"), who, robot_names, hint=f"robots: {', '.join(robot_names)}")
         if "center" in b:
             c.vector((*p, "center"), b["center"], 2)
         if "size" in b:

@@ -1,4 +1,5 @@
-# A bin for a robot the cell lacks, and a negative bin size.
+# A bin for a robot the cell lacks, a negative bin size, a shared bin naming a robot the cell lacks, and one for an
+# empty list of robots.
 name: bin_fields
 robots:
   - {name: ur10_1, base_xyz: [-0.56, 0.0, 0.0], base_yaw_deg: 0, home_q: [2.4593, -2.2921, 1.7499, -1.0286, -1.5708, -2.253]}
@@ -15,3 +16,7 @@ bins:
   - {name: screw_bin_3, class: screw, robot: ur10_3, center: [0.36, -0.50], size: [0.24, 0.24, 0.10]}
   # expect: bins[8].size[0] should be > 0 m, got -0.24 m
   - {name: plate_bin_2, class: plate, robot: ur10_2, center: [1.05, -0.25], size: [-0.24, 0.24, 0.10]}
+  # expect: bins[9].robot[1] 'ur10_4' is not one of: ur10_1, ur10_2
+  - {name: plate_bin_3, class: plate, robot: [ur10_1, ur10_4], center: [-1.05, 0.25], size: [0.30, 0.30, 0.10]}
+  # expect: bins[10].robot is an empty list
+  - {name: cable_bin_2, class: cable, robot: [], center: [0.32, 0.52], size: [0.26, 0.26, 0.10]}
