@@ -20,10 +20,18 @@ trees:
 """
 
 
+def _episode(tmp_path, tree_text: str, pack_text: str | None = None, time_limit_s: float = 20.0) -> Episode:
+    """An oracle episode (ur10_x2, seed 0) running ``tree_text`` on ``pack_text`` (None: the shipped pack)."""
+    tree, pack = tmp_path / "tree.yaml", tmp_path / "pack.yaml"
+    tree.write_text(tree_text)
+    if pack_text is not None:
+        pack.write_text(pack_text)
+    return Episode(RunOptions(tree=str(tree), cell="ur10_x2", pack=str(pack) if pack_text is not None else "nissan_env200",
+                              perception="oracle", seed=0, time_limit_s=time_limit_s))
+
+
 def test_a_grasp_that_feels_nothing_backs_out_and_marks_the_track_lost(tmp_path):
-    tree = tmp_path / "phantom.yaml"
-    tree.write_text(TREE)
-    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", perception="oracle", seed=0, time_limit_s=20.0))
+    ep = _episode(tmp_path, TREE)
     try:
         # a "screw" floating 7 cm above the cover: the cup will stop at its top face and touch nothing
         point = np.array([-0.05, 0.05, 0.20])
@@ -55,10 +63,7 @@ objects:
 
 
 def test_a_grasp_on_an_object_held_down_backs_out_keeps_the_track_and_every_robot_leaves_it(tmp_path):
-    tree, pack = tmp_path / "held.yaml", tmp_path / "pack.yaml"
-    tree.write_text(TREE)
-    pack.write_text(HELD_PACK)
-    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", pack=str(pack), perception="oracle", seed=0, time_limit_s=20.0))
+    ep = _episode(tmp_path, TREE, HELD_PACK)
     try:
         # the cable where it is, seen without its screw: the cup seals on it away from the screw
         point = np.array([-0.03, 0.0, 0.058])
@@ -103,10 +108,7 @@ trees:
 def test_a_piece_of_a_cell_seen_as_a_plate_weighs_as_a_cell_and_goes_to_the_cell_bin(tmp_path):
     # tests/data/user_packs/tall_stacks.yaml: one look at the last cell of a stack found a 4 x 3 cm "plate" on its
     # face and nothing else; the cup sealed on the cell and the plate bin got it
-    tree, pack = tmp_path / "put_away.yaml", tmp_path / "pack.yaml"
-    tree.write_text(PUT_AWAY)
-    pack.write_text(PIECE_PACK)
-    ep = Episode(RunOptions(tree=str(tree), cell="ur10_x2", pack=str(pack), perception="oracle", seed=0, time_limit_s=30.0))
+    ep = _episode(tmp_path, PUT_AWAY, PIECE_PACK, time_limit_s=30.0)
     try:
         point = np.array([-0.04, 0.07, 0.0195])  # over a corner of the cell's face
         ep.services.model.tracks[99] = Track(99, "plate", point, (-0.04, 0.07, 0.04, 0.03, 0.4), 0.0195, 0.7, 0.0, 0.0)

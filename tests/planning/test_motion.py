@@ -4,24 +4,14 @@ would meet another robot's committed trajectory is delayed instead of colliding.
 import numpy as np
 import pytest
 
-from bt_disasm.config import load_cell, load_pack
 from bt_disasm.planning.motion import MotionOptions, MotionService
-from bt_disasm.planning.scene import PlanningScene
 from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
-from bt_disasm.sim.world import World
-from bt_disasm.worldmodel import WorldModel
 
 
 @pytest.fixture()
-def setup():
-    cell, pack = load_cell("ur10_x2"), load_pack("nissan_env200")
-    world = World(cell, pack)
-    scene = PlanningScene(world.fixtures, [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in cell.robots], floor_z=0.01)
-    model = WorldModel((-0.33, -0.23, 0.0), (0.33, 0.23, 0.15))
-    motion = MotionService(world, scene, model, MotionOptions(), seed=3)
-    yield world, scene, motion
-    scene.close()
-    world.close()
+def setup(planning_cell):
+    _, _, world, scene, model = planning_cell
+    return world, scene, MotionService(world, scene, model, MotionOptions(), seed=3)
 
 
 def _goal(motion, robot, xyz):

@@ -129,19 +129,11 @@ def test_the_grasp_goes_straight_down_from_a_pregrasp_off_centre_and_to_the_cent
 
 
 @pytest.fixture()
-def cell_motion():
-    from bt_disasm.config import load_cell, load_pack
+def cell_motion(planning_cell):
     from bt_disasm.planning.motion import MotionOptions, MotionService
-    from bt_disasm.planning.scene import PlanningScene
-    from bt_disasm.sim.world import World
 
-    cell, pack = load_cell("ur10_x2"), load_pack("nissan_env200")
-    world = World(cell, pack)
-    scene = PlanningScene(world.fixtures, [(r.name, r.base_xyz, r.base_yaw, r.home_q) for r in cell.robots], floor_z=0.01)
-    model = WorldModel((-0.33, -0.23, 0.0), (0.33, 0.23, 0.15))
-    yield cell, pack, model, MotionService(world, scene, model, MotionOptions(), seed=0)
-    scene.close()
-    world.close()
+    cell, pack, world, scene, model = planning_cell
+    return cell, pack, model, MotionService(world, scene, model, MotionOptions(), seed=0)
 
 
 def test_the_lift_goes_back_up_past_what_the_descent_was_let_pass(cell_motion):
