@@ -22,7 +22,8 @@ from .base import ROBOT_PORT, TARGET_IN, DisasmBehaviour
 
 
 class VacuumGrasp(DisasmBehaviour):
-    """Descend onto the target, attach it by suction on contact, commit the lift clear of the tray and the twist."""
+    """Descend onto the target, attach it by suction on contact (and weigh it: a weight its class cannot have
+    changes the class, ``perception.payload``), commit the lift clear of the tray and the twist."""
 
     OBJECTS_ACCESS = "write"
 
