@@ -391,6 +391,19 @@ class WorldModel:
                 tr.maybe_same.add(o.id)
                 o.maybe_same.add(tr.id)
 
+    def extent(self, tr: Track) -> tuple:
+        """The footprint a pick of ``tr`` must allow for: its own, grown over every active track it may be one
+        object with (``maybe_same``). Why: on generated:102 with four robots, two views each showed part of the
+        cover; ur10_1's pick of the piece 8 cm short of ur10_2's side checked its lift against that piece, and the
+        real cover, once on the cup, came 2.9 cm from ur10_2's arm at home (a protective stop; the same with
+        oracle perception)."""
+        fp = tr.footprint
+        for i in sorted(tr.maybe_same):
+            o = self.tracks.get(i)
+            if o is not None and o.state in ACTIVE:
+                fp = footprint_union(fp, o.footprint)
+        return fp
+
     def claimed_with(self, tr: Track, robot: str) -> bool:
         """Another robot has claimed a track that may be ``tr``'s object (``maybe_same``)."""
         return any(self.tracks[i].state == TrackState.CLAIMED and self.tracks[i].owner != robot for i in tr.maybe_same)

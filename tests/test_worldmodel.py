@@ -5,6 +5,7 @@ import dataclasses
 import math
 
 import numpy as np
+import pytest
 
 from bt_disasm.perception.detection import Detection
 from bt_disasm.worldmodel import TrackState, WorldModel
@@ -264,3 +265,20 @@ def test_views_cut_at_their_borders_grow_a_track_to_hold_them_all_even_once_clai
     # turned footprints: the union is turned as the first
     u = footprint_union((0.0, 0.15, 0.63, 0.166, 0.0), (0.0, -0.15, 0.166, 0.63, -math.pi / 2))
     assert np.allclose(u, (0.0, 0.0, 0.63, 0.466, 0.0), atol=1e-6)
+
+
+def test_a_pick_allows_for_every_active_piece_a_track_may_be_one_object_with():
+    # generated:102, four robots: ur10_1 picked the one of two cover pieces that was 8 cm short of ur10_2's side, and
+    # the real cover came 2.9 cm from ur10_2's arm once on the cup
+    m = WorldModel((-0.4, -0.3, 0.0), (0.4, 0.3, 0.2))
+    (north,) = m.update([_strip("ur10_1", 0.147)], 0.0, tools=[], seen_empty=lambda p: False)
+    (south,) = m.update([_strip("ur10_2", -0.148)], 0.0, tools=[], seen_empty=lambda p: False)
+    cx, cy, sx, sy, _ = m.extent(north)
+    assert (cx, sx) == (north.footprint[0], north.footprint[2])  # the strips lie side by side along y
+    assert cy == pytest.approx((0.147 + (-0.148)) / 2, abs=1e-6)
+    assert sy == pytest.approx(0.147 - (-0.148) + north.footprint[3], abs=1e-6)  # both strips, and the gap
+    assert m.extent(south)[3] == pytest.approx(sy, abs=1e-6)
+    m.set_state(south.id, TrackState.LOST)
+    assert m.extent(north) == north.footprint  # a piece no longer there is nothing to allow for
+    lone = m.update([_det(0.05)], 1.0, tools=[])[0]
+    assert m.extent(lone) == lone.footprint

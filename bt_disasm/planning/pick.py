@@ -156,7 +156,7 @@ def pick_corridor(motion, cell, pack, robot: str, track, q_pre, T_pre: np.ndarra
     q_mid = motion.near_ik(robot, T_mid, q_grasp, ignore)
     if q_mid is None:
         return None
-    cx, cy, sx, sy, yaw = track.footprint
+    cx, cy, sx, sy, yaw = motion.world_model.extent(track)  # with the pieces it may be one object with
     rise = T_lift[2, 3] - T_grasp[2, 3]
     column = (cx, cy, sx, sy, yaw, track.top_z - HELD_DEPTH_M, track.top_z + rise)
     return [q_grasp, q_mid, q_lift], column

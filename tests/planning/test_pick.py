@@ -162,3 +162,27 @@ def test_the_lift_goes_back_up_past_what_the_descent_was_let_pass(cell_motion):
     assert np.allclose(top[:2, 3], T[:2, 3], atol=1e-3)  # straight up
     with pytest.raises(MotionError, match="in collision"):  # checked against the phantom, the lift had no way up
         motion.cartesian(robot, [lift_pose(cell, pack, T)], frozenset(), "lift", check_held=False)
+
+
+def test_the_lift_column_of_a_piece_holds_every_piece_it_may_be_one_object_with(cell_motion):
+    # generated:102: the column of a cover piece 8 cm short of ur10_2's side let ur10_1 lift the real cover 2.9 cm
+    # from ur10_2's arm
+    from bt_disasm.perception.detection import Detection
+    from bt_disasm.planning.pick import pick_corridor, stack_bodies
+    from bt_disasm.sim.kinematics import pose_matrix, tool_down_rotation
+
+    cell, pack, model, motion = cell_motion
+
+    def strip(cy: float) -> Detection:
+        return Detection("battery_top", 0.9, "cam", (0.0, 0.0), (0, 0, 1, 1), np.array([0.0, cy, 0.13]), (0.0, cy, 0.6, 0.2, 0.0), 0.13, 900, True)
+
+    (near,) = model.update([strip(0.1)], 0.0, tools=[], seen_empty=lambda p: False)
+    (far,) = model.update([strip(-0.1)], 0.0, tools=[], seen_empty=lambda p: False)
+    assert near.maybe_same == {far.id}
+    robot = "ur10_1"
+    T_pre = pose_matrix(near.grasp_point + [0, 0, cell.approach_height_m], tool_down_rotation(0.0))
+    ignore = stack_bodies(motion, model, near, HOVER)
+    q_pre = motion.ik_goal(robot, [T_pre], motion.start_q(robot), ignore=ignore)
+    _, column = pick_corridor(motion, cell, pack, robot, near, q_pre, T_pre, ignore, HOVER)
+    assert column[:5] == pytest.approx(model.extent(near))
+    assert column[3] == pytest.approx(0.4)  # both strips, not the near one's 0.2 m
