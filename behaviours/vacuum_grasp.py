@@ -222,7 +222,6 @@ class VacuumGrasp(DisasmBehaviour):
         tr = self._track
         tr.object_name = touched
         self._weigh(gripper)
-        tr.footprint = self.objects.extent(tr)  # what it may be one object with comes up with it, as far as anyone knows
         T_now = sv.motion.scene.arms[robot].kin.tool_pose(sv.motion.start_q(robot))
         tr.grasp_tool_yaw = math.atan2(T_now[1, 0], T_now[0, 0])
         self.objects.set_state(tr.id, TrackState.GRASPED, robot)

@@ -452,6 +452,7 @@ class WorldModel:
     def set_state(self, track_id: int, state: TrackState, owner: str | None = None) -> None:
         tr = self.tracks[track_id]
         if state == TrackState.GRASPED:
+            tr.footprint = self.extent(tr)  # what it may be one object with comes up with it, as far as anyone knows
             self.shadows[tr.id] = Shadow(tr.footprint, tr.top_z - SHADOW_BELOW_TOP_M)
             for i in tr.maybe_same:  # perhaps lifted with it: look before taking it
                 self.tracks[i].stale = True

@@ -267,11 +267,8 @@ def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.8
         elif not bins_of.get(o.object_class):
             if o.object_class not in no_bin:
                 no_bin.add(o.object_class)
-                members = [x.name for x in pack.objects if x.object_class == o.object_class]
                 out.append(Problem("pack", ("objects", i, "class"),
-                                   f"in {cell.name} no robot has a bin for class '{o.object_class}' "
-                                   f"({len(members)} object{'s' if len(members) != 1 else ''}: {', '.join(members[:4])}"
-                                   f"{', ...' if len(members) > 4 else ''})",
+                                   f"in {cell.name} no robot has a bin for class '{o.object_class}' ({_members(pack, o.object_class)})",
                                    f"the cell's bins hold: {', '.join(sorted({b.object_class for b in cell.bins}))}"))
         elif not reach[o.name]:
             x, y, z = pack.world_xyz(o)
@@ -366,6 +363,12 @@ def _arms_at_home(cell: CellConfig) -> tuple[int, list[tuple[str, int, int]]]:
     return _ARM_CLIENTS[key]
 
 
+def _members(pack: PackConfig, object_class: str) -> str:
+    """``3 objects: Bar_1, Bar_2, Bar_3`` (the first four names, then ``...``): a class's objects in a message."""
+    members = [x.name for x in pack.objects if x.object_class == object_class]
+    return f"{len(members)} object{'s' if len(members) != 1 else ''}: {', '.join(members[:4])}{', ...' if len(members) > 4 else ''}"
+
+
 def perception_class_problems(pack: PackConfig, perception: str) -> list[Problem]:
     """Classes of the pack that learned perception has no output for, one problem each at its first object:
     such objects are taken for another class (and put in its bin) or not seen at all. Why: a user's pack with a
@@ -380,10 +383,9 @@ def perception_class_problems(pack: PackConfig, perception: str) -> list[Problem
         if o.object_class in LEARNED_CLASSES or o.object_class in seen:
             continue
         seen.add(o.object_class)
-        members = [x.name for x in pack.objects if x.object_class == o.object_class]
         out.append(Problem("pack", ("objects", i, "class"),
-                           f"learned perception knows no class '{o.object_class}' ({len(members)} object{'s' if len(members) > 1 else ''}: "
-                           f"{', '.join(members[:4])}{', ...' if len(members) > 4 else ''}): it would take such objects for another class or miss them",
+                           f"learned perception knows no class '{o.object_class}' ({_members(pack, o.object_class)}): "
+                           f"it would take such objects for another class or miss them",
                            f"its network was trained on {', '.join(LEARNED_CLASSES)}; run with --perception oracle "
                            f"(or `perception: oracle` in the cell)"))
     return out
