@@ -122,7 +122,7 @@ def rank_candidates(
     include_blocked: bool = False,
 ) -> list[Candidate]:
     """The targets ``me`` may take now, best first (``include_blocked``: also those only other robots are in
-    the way of). Never one another robot has claimed or holds (or perhaps a view of it), one seen only in part or
+    the way of), those the others were in the way of when last tried (and still are) last. Never one another robot has claimed or holds (or perhaps a view of it), one seen only in part or
     before what lay on it was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for."""
     if not active:
         return []
@@ -167,5 +167,6 @@ def rank_candidates(
         if np.linalg.norm(t.grasp_point - shoulder) > reach_m or covered(t):
             continue
         out.append(Candidate(t, round(policy.cost(t, me, others, busy_at, priority), 9)))
-    out.sort(key=lambda c: (c.cost, c.track.id))
+    # a target the others stood in the way of, none of whom has moved since, after every other one
+    out.sort(key=lambda c: (holdoffs.is_stuck(me.name, c.track.id), c.cost, c.track.id))
     return out

@@ -2,6 +2,10 @@
 
 Why two kinds: ``blocked`` (only other robots were in the way) is still work in sight, so the robot waits where it
 is; ``unreachable`` (no way at all from here) is not. Expired entries are dropped as new ones come in.
+A blocked target also ranks after every other one for as long as the robots that were in its way have not
+moved (``stuck``, ended by ``moved_on`` when one of them commits a motion): the timed hold-off alone ran out
+before its robot's next choice (it waits ``idle_poll_s`` between cycles, as long as ``blocked_hold_s``), so the
+robot took the same blocked target again and again and never the next one.
 A third kind has no expiry: ``by_down``, a target only robots that went down for good stand in the way of, or one
 the robots still up failed to reach again and again while some are down. It lasts while the downed robots stand
 where they are (``moved`` ends it when one of them moves again). And ``given_up``: a target a robot failed to
@@ -22,12 +26,25 @@ class HoldOffs:
     by_down: dict[tuple[str, int], frozenset[str]] = field(default_factory=dict)  # (robot, track id) -> the downed robots in the way
     tries: dict[tuple[str, int], int] = field(default_factory=dict)  # (robot, track id) -> failures to reach it
     given_up: set[tuple[str, int]] = field(default_factory=set)  # (robot, track id), until something is removed
+    stuck: dict[tuple[str, int], frozenset[str]] = field(default_factory=dict)  # (robot, track id) -> the robots in its way, until one moves
 
-    def hold_off(self, robot: str, track_id: int, until: float, now: float, blocked: bool) -> None:
+    def hold_off(self, robot: str, track_id: int, until: float, now: float, blocked: bool, blockers: frozenset[str] = frozenset()) -> None:
         for table in (self.unreachable, self.blocked):
             for key in [k for k, t in table.items() if t <= now]:
                 del table[key]
         (self.blocked if blocked else self.unreachable)[(robot, track_id)] = until
+        if blocked and blockers:
+            self.stuck[(robot, track_id)] = frozenset(blockers)
+
+    def is_stuck(self, robot: str, track_id: int) -> bool:
+        """Were other robots in the way of ``track_id`` when ``robot`` last tried it, and has none of them moved
+        since? Then any other target is a better choice: trying it again finds the same robots in the way."""
+        return (robot, track_id) in self.stuck
+
+    def moved_on(self, robot: str) -> None:
+        """``robot`` committed a motion: the targets it stood in the way of may be free now."""
+        for key in [k for k, b in self.stuck.items() if robot in b]:
+            del self.stuck[key]
 
     def is_blocked(self, robot: str, track_id: int, now: float) -> bool:
         return self.blocked.get((robot, track_id), -math.inf) > now

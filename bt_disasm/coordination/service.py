@@ -62,6 +62,7 @@ class Coordinator:
         self.refreshed.pop(robot, None)
         self.last_commit[robot] = now
         self.out_of_work.discard(robot)
+        self.holdoffs.moved_on(robot)
 
     def no_work_left(self, robot: str) -> list[str]:
         """``robot`` found no work left; the robots still up that have not found the same (empty: all may stop).
@@ -103,7 +104,7 @@ class Coordinator:
                 h.give_up(robot, track_id)
                 return
         secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
-        self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked)
+        self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked, frozenset(blockers))
 
     def held_fast(self, track_id: int, now: float) -> None:
         """A cup sealed on the track's object and it would not come up: something holds it down that no robot has

@@ -118,3 +118,25 @@ def test_a_view_that_may_be_the_object_another_robot_has_claimed_is_no_candidate
     assert _rank([north, south]) == []
     north.owner = "left"  # the robot's own claim keeps nothing from it
     assert _rank([north, south]) == [2]
+
+
+def test_a_target_the_others_stood_in_the_way_of_ranks_last_until_one_of_them_moves():
+    # Why: the timed hold-off (blocked_hold_s) ran out during the robot's wait before its next choice, so it
+    # took the same blocked target again and again and never tried the next best (four robots, generated:116)
+    near, far = _track(1, "leaf_cell", -0.2), _track(2, "leaf_cell", 0.1)
+    h = HoldOffs()
+    h.hold_off("left", 1, until=0.5, now=0.0, blocked=True, blockers=frozenset({"right"}))
+    assert _rank([near, far], holdoffs=h, now=0.1) == [2]  # the hold-off itself: not a candidate
+    assert _rank([near, far], holdoffs=h, now=1.0) == [2, 1]  # after it: still a candidate, but last
+    h.moved_on("third")  # a robot that was not in the way moves: nothing changes
+    assert _rank([near, far], holdoffs=h, now=1.0) == [2, 1]
+    h.moved_on("right")
+    assert _rank([near, far], holdoffs=h, now=1.0) == [1, 2]
+    # a robot's own marks only: what the left robot found blocked is still the right robot's best
+    h.hold_off("left", 2, until=0.5, now=0.0, blocked=True, blockers=frozenset({"third"}))
+    assert _rank([near, far], holdoffs=h, now=1.0) == [1, 2]
+    assert _rank([near, far], me=RIGHT, others=(LEFT,), holdoffs=h, now=1.0) == [2, 1]
+    # an unreachable target (no robot in the way) is held off only for its time
+    h2 = HoldOffs()
+    h2.hold_off("left", 1, until=0.5, now=0.0, blocked=False)
+    assert _rank([near, far], holdoffs=h2, now=1.0) == [1, 2]

@@ -199,3 +199,14 @@ def test_a_robot_out_of_work_stops_only_when_every_robot_still_up_is_too():
     c.committed("ur10_1", 1.0)  # it moves again (told to yield, or new work): it is no longer out of work
     assert c.no_work_left("ur10_2") == ["ur10_1"]
     assert c.no_work_left("ur10_1") == []  # both say so, the downed robot does not count: all may stop
+
+
+def test_a_blocked_target_stays_last_in_line_until_a_robot_in_its_way_commits_a_motion():
+    c = Coordinator(CoordinationParams(), ("ur10_1", "ur10_2", "ur10_3"))
+    c.hold_off("ur10_1", 7, now=0.0, blocked=True, blockers=frozenset({"ur10_2"}))
+    assert c.holdoffs.is_stuck("ur10_1", 7)
+    c.committed("ur10_3", 1.0)
+    c.committed("ur10_1", 1.0)  # its own moves do not move the robot in the way
+    assert c.holdoffs.is_stuck("ur10_1", 7)
+    c.committed("ur10_2", 2.0)
+    assert not c.holdoffs.is_stuck("ur10_1", 7)
