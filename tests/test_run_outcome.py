@@ -179,3 +179,28 @@ def test_objects_perception_never_found_are_reported_never_seen():
     assert unseen and all(o["class"] == "leaf_cell" and o["t_start"] is None for o in unseen)
     assert r["end"] == "tree" and not r["complete"]
     assert f"{len(unseen)} never seen" in end_message(r)
+
+
+def test_a_bus_bar_longer_than_its_bin_goes_in_along_the_diagonal_and_lies_on_the_floor():
+    # 36 cm bars and 30 cm plate bins: square on they would lie on the bin's walls (pack check refused the pack);
+    # along the diagonal they lie on its floor
+    import math
+
+    import pybullet
+
+    from bt_disasm.executor import Episode
+
+    pack = Path(__file__).parent / "data" / "user_packs" / "long_bars.yaml"
+    ep = Episode(RunOptions(cell="ur10_x1", pack=str(pack), perception="oracle", seed=0, time_limit_s=120.0))
+    try:
+        r = ep.run()
+        assert r["complete"] and r["collisions"] == 0
+        bins = {b.name: b for b in ep.cell.bins}
+        for name in ("Bus_1", "Bus_2"):
+            (x, y, z), orn = ep.world.object_pose(name)
+            b = bins[ep.object_in_bin(name)]
+            assert b.object_class == "plate" and z < b.size[2] / 2  # on the floor (or the other bar), not on the walls
+            yaw = math.degrees(pybullet.getEulerFromQuaternion(orn)[2])
+            assert abs((yaw % 90.0) - 45.0) < 10.0  # along a diagonal
+    finally:
+        ep.close()

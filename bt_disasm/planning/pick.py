@@ -215,20 +215,36 @@ def drop_spot(b, long_m: float, short_m: float, earlier: list[tuple[float, ...]]
         spots = finer
 
 
+def diagonal_turn(long_m: float, short_m: float, bin_long_m: float, bin_short_m: float, margin_m: float = BIN_MARGIN_M) -> float | None:
+    """The turn (radians from the bin's long side) at which an object ``long_m`` x ``short_m`` lies flat in a bin
+    ``bin_long_m`` x ``bin_short_m`` with ``margin_m`` to its walls, leaving the most room; None if no turn does.
+    Why: a bus bar 36 cm long does not go into a 30 cm bin square on, but along its diagonal (42 cm) it does."""
+    turns = np.radians(np.arange(0.0, 90.01, 0.25))
+    c, s = np.cos(turns), np.sin(turns)
+    room = np.minimum(bin_long_m - 2 * margin_m - (long_m * c + short_m * s), bin_short_m - 2 * margin_m - (long_m * s + short_m * c))
+    k = int(np.argmax(room))
+    return float(turns[k]) if room[k] >= 0 else None
+
+
 def drop_poses(motion, cell, robot: str, track, drop_fit_m: float, earlier: list[tuple[float, ...]] = ()) -> list[np.ndarray]:
     """Tool poses low over the robot's bin for the track's class, at the bin's ``drop_spot`` (``earlier``: where
     objects were dropped before): the object's long side along the bin's long side (or any quarter turn, if it
-    fits either way and the bin has one spot for it)."""
+    fits either way and the bin has one spot for it); an object longer than the bin along a diagonal
+    (``diagonal_turn``), over the bin's centre."""
     b = cell.bin_for(robot, track.object_class)
     sx, sy = track.footprint[2:4]
+    bin_long = 0.0 if b.size[0] >= b.size[1] else np.pi / 2
+    yaw = bin_long if track.grasp_tool_yaw is None else bin_long - (track.long_axis_yaw - track.grasp_tool_yaw)
+    turn = diagonal_turn(max(sx, sy), min(sx, sy), max(b.size[:2]), min(b.size[:2])) if max(sx, sy) > max(b.size[:2]) else None
+    if turn is not None:  # longer than the bin: along its diagonal, over its centre (either diagonal, either way round)
+        point = np.array([b.center[0], b.center[1], b.size[2] + cell.drop_clearance_m])
+        return [motion.tool_poses_down(robot, point, yaw + side * turn)[k] for side in (1, -1) for k in (0, 2)]
     if track.weighed:  # where it lies under the cup is not known: the bin's centre leaves the most room round it
         spot, several = np.asarray(b.center[:2], dtype=float), False
     else:
         spot, several = drop_spot(b, max(sx, sy), min(sx, sy), list(earlier), cell.robot(robot).base_xyz, track.height_m or 0.0)
     # release low over the bin (the cell's clearance above its walls) so nothing bounces out
     point = np.array([spot[0], spot[1], b.size[2] + cell.drop_clearance_m])
-    bin_long = 0.0 if b.size[0] >= b.size[1] else np.pi / 2
-    yaw = bin_long if track.grasp_tool_yaw is None else bin_long - (track.long_axis_yaw - track.grasp_tool_yaw)
     poses = motion.tool_poses_down(robot, point, yaw)
     if not several and max(sx, sy) + drop_fit_m <= min(b.size[0], b.size[1]):
         return poses  # it fits either way round: any quarter turn

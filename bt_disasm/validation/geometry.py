@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..planning.parking import dist_to_polygon
+from ..planning.pick import BIN_MARGIN_M, diagonal_turn
 
 if TYPE_CHECKING:
     from ..config import CellConfig, PackConfig
@@ -287,11 +288,13 @@ def cell_pack_problems(cell: CellConfig, pack: PackConfig, fraction: float = 0.8
         fx, fy = sorted(o.footprint, reverse=True)
         for b in cell.bins:
             bx, by = sorted(b.size[:2], reverse=True)
-            if b.object_class == o.object_class and (fx > bx + BIN_OVERHANG_M or fy > by + BIN_OVERHANG_M):
+            if (b.object_class == o.object_class and (fx > bx + BIN_OVERHANG_M or fy > by + BIN_OVERHANG_M)
+                    and diagonal_turn(fx, fy, bx, by) is None):
                 out.append(Problem("pack", ("objects", i, "size"),
                                    f"{o.name} ({fx:.2f} x {fy:.2f} m) does not fit {cell.name}'s bin {b.name}",
                                    f"the bin is {bx:.2f} x {by:.2f} m inside; an object may overhang it by "
-                                   f"{BIN_OVERHANG_M * 100:.0f} cm"))
+                                   f"{BIN_OVERHANG_M * 100:.0f} cm, or lie along its diagonal "
+                                   f"({math.hypot(bx, by):.2f} m) with {BIN_MARGIN_M * 100:.0f} cm to the walls"))
     from ..planning.scene import CLEARANCE_M
     from ..sim.urdf import CUP_RADIUS
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from bt_disasm.config import BinConfig
-from bt_disasm.planning.pick import CUP_EDGE_M, drop_spot, drop_spots, grasp_pose, passed_over, pregrasp_points
+from bt_disasm.planning.pick import CUP_EDGE_M, diagonal_turn, drop_spot, drop_spots, grasp_pose, passed_over, pregrasp_points
 from bt_disasm.sim.urdf import CUP_RADIUS
 from bt_disasm.worldmodel import Track, WorldModel
 
@@ -186,3 +186,16 @@ def test_the_lift_column_of_a_piece_holds_every_piece_it_may_be_one_object_with(
     _, column = pick_corridor(motion, cell, pack, robot, near, q_pre, T_pre, ignore, HOVER)
     assert column[:5] == pytest.approx(model.extent(near))
     assert column[3] == pytest.approx(0.4)  # both strips, not the near one's 0.2 m
+
+
+def test_an_object_longer_than_its_bin_fits_along_the_diagonal_if_it_is_narrow_enough():
+    # a 36 cm bus bar, 2.5 cm wide, in a 30 cm square bin: 45 degrees, 1 cm from the walls; 45 cm does not fit
+    assert np.degrees(diagonal_turn(0.36, 0.025, 0.30, 0.30)) == pytest.approx(45.0)
+    assert diagonal_turn(0.36, 0.06, 0.30, 0.30) is None  # too wide for the diagonal
+    assert diagonal_turn(0.45, 0.02, 0.30, 0.30) is None
+    assert diagonal_turn(0.20, 0.10, 0.30, 0.30) == 0.0  # what fits square on stays square on
+    # an oblong bin: the turn that leaves the most room, under 45 degrees, and the object really fits there
+    turn = diagonal_turn(0.48, 0.03, 0.46, 0.30)
+    assert 0.0 < np.degrees(turn) < 45.0
+    c, s = np.cos(turn), np.sin(turn)
+    assert 0.48 * c + 0.03 * s <= 0.46 - 0.02 and 0.48 * s + 0.03 * c <= 0.30 - 0.02
