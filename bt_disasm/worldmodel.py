@@ -183,10 +183,15 @@ def _gap_seen(a: Track, b: Track, seen_empty) -> bool:
     return False
 
 
-def footprint_union(a: tuple, b: tuple) -> tuple:
-    """The smallest footprint turned as ``a`` (cx, cy, sx, sy, yaw) that holds both ``a`` and ``b``."""
+def footprint_union(a: tuple, b: tuple, b_points: np.ndarray | None = None) -> tuple:
+    """The smallest footprint turned as ``a`` (cx, cy, sx, sy, yaw) that holds both ``a`` and ``b`` (or, given,
+    ``b_points``: the outline b's view really saw, world x, y). Why the outline: a view cut at the image's border
+    sees part of a rectangle, and the rectangle fitted round that part is turned along the border and reaches past
+    the object; three robots round a raised tray grew the cover 0.58 x 0.50 m that way to 0.73 x 0.84 m, over a
+    robot's shoulder, and no robot could move."""
     cx, cy, sx, sy, yaw = a
-    pts = [local_xy(cx, cy, yaw, x, y) for x, y in footprint_corners(b).tolist()] + [(sx / 2, sy / 2), (-sx / 2, -sy / 2)]
+    outline = footprint_corners(b).tolist() if b_points is None else np.asarray(b_points, dtype=float).reshape(-1, 2).tolist()
+    pts = [local_xy(cx, cy, yaw, x, y) for x, y in outline] + [(sx / 2, sy / 2), (-sx / 2, -sy / 2)]
     (x0, x1), (y0, y1) = ((min(v), max(v)) for v in zip(*pts))
     c, s = math.cos(yaw), math.sin(yaw)
     mx, my = (x0 + x1) / 2, (y0 + y1) / 2
@@ -341,7 +346,7 @@ class WorldModel:
                     # Why: five robots round the pack each saw part of the cover; the first view (50 cm of its
                     # 66) was claimed at once, the planner carried a cover 16 cm short, and an arm came down on
                     # the real one
-                    tr.footprint = footprint_union(tr.footprint, d.footprint)
+                    tr.footprint = footprint_union(tr.footprint, d.footprint, d.top_hull_xy)
                 tr.observations += 1
                 tr.last_seen = t
                 tr.stale = False

@@ -115,6 +115,19 @@ def test_a_hand_written_pack_the_generator_would_not_make_completes(name, object
     assert r["removed"] == r["total"] == r["in_correct_bin"] == objects and r["collisions"] == 0
 
 
+def test_three_robots_round_a_raised_tray_see_the_cover_as_big_as_it_is_and_lift_it():
+    # the tray on an 8 cm pallet: two of ur10_x3's cameras (turned 120 degrees) each saw part of the cover, and the
+    # rectangles fitted round those parts, turned along the image borders, grew the cover's track to 0.73 x 0.84 m,
+    # over ur10_2's shoulder: every plan started "in collision" and the run ended at 15 s with 0 of 18 removed
+    # (SUCCESS, the cover given up). The track now grows by the outline each view saw (worldmodel.footprint_union)
+    pack = Path(__file__).parent / "data" / "user_packs" / "raised_tray.yaml"
+    r = run_episode(RunOptions(cell="ur10_x3", pack=str(pack), perception="oracle", seed=0, time_limit_s=12.0))
+    (top,) = [o for o in r["objects"] if o["class"] == "battery_top"]
+    assert top["t_drop"] is not None and top["in_correct_bin"]
+    assert not any("start state is invalid" in text for _, _, text in r["events"])
+    assert r["collisions"] == 0 and r["protective_stops"] == 0
+
+
 def test_one_cover_seen_in_two_strips_by_two_robots_is_lifted_by_one(tmp_path):
     # the side-by-side cell with the shipped home posture, as a user copies it: each camera sees a strip of the
     # cover, 13 cm from the other's; each robot claimed its strip and both lifted the cover (protective stops)

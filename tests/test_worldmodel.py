@@ -267,6 +267,32 @@ def test_views_cut_at_their_borders_grow_a_track_to_hold_them_all_even_once_clai
     assert np.allclose(u, (0.0, 0.0, 0.63, 0.466, 0.0), atol=1e-6)
 
 
+def test_a_view_cut_at_its_border_grows_a_track_by_what_it_saw_not_by_its_turned_rectangle():
+    # three robots round a raised tray (ur10_x3, two cameras turned 120 degrees): each saw part of the 0.58 x 0.50 m
+    # cover, and the rectangles fitted round those parts were turned along the image borders (-30 and -60
+    # degrees); grown by them the cover became 0.73 x 0.84 m, over a robot's shoulder, and nobody could move
+    from bt_disasm.worldmodel import footprint_corners
+
+    cover = (-0.049, 0.001, 0.578, 0.501, 0.0)
+    inside = footprint_corners((-0.049, 0.001, 0.56, 0.48, 0.0))  # what the second view saw: all of it on the cover
+    seen = inside[inside[:, 0] > -0.1]  # cut at its image's border
+    turned = (0.029, 0.059, 0.508, 0.544, -0.524)  # the rectangle fitted round that part, turned 30 degrees
+
+    def view(footprint, hull) -> Detection:
+        return Detection("battery_top", 0.9, "r", (0.0, 0.0), (0, 0, 1, 1), np.array([*footprint[:2], 0.21]), footprint,
+                         0.21, 900, True, top_hull_xy=hull)
+
+    seen = np.vstack([seen, [[-0.1, 0.24], [-0.1, -0.24]]])
+    m = WorldModel((-0.5, -0.5, 0.0), (0.5, 0.5, 0.4))
+    (tr,) = m.update([view(cover, None)], 0.0, tools=[])
+    m.update([view(turned, seen)], 0.0, tools=[])
+    assert np.allclose(tr.footprint, cover, atol=1e-9)  # nothing seen outside the cover: it does not grow
+    m2 = WorldModel((-0.5, -0.5, 0.0), (0.5, 0.5, 0.4))
+    (tr2,) = m2.update([view(cover, None)], 0.0, tools=[])
+    m2.update([view(turned, None)], 0.0, tools=[])  # without the outline, the turned rectangle's corners count
+    assert tr2.footprint[2] > 0.7 and tr2.footprint[3] > 0.7
+
+
 def test_a_pick_allows_for_every_active_piece_a_track_may_be_one_object_with():
     # generated:102, four robots: ur10_1 picked the one of two cover pieces that was 8 cm short of ur10_2's side, and
     # the real cover came 2.9 cm from ur10_2's arm once on the cup

@@ -43,6 +43,9 @@ class Detection:
     occluded: bool = False  # something well above it (an arm, a carried object) hides part of it
     instance_hint: int | None = None  # oracle only: the simulator's body id (never used for association)
     mask: np.ndarray | None = field(default=None, repr=False)
+    # the visible top face's outline (convex hull, world x, y): what a view cut at its border really saw. The
+    # footprint's rectangle of such a view may be turned along the border and reach past the object
+    top_hull_xy: np.ndarray | None = field(default=None, repr=False)
 
 
 def deproject(us: np.ndarray, vs: np.ndarray, depth: np.ndarray, K: np.ndarray, T_world_cam: np.ndarray) -> np.ndarray:
@@ -164,4 +167,5 @@ def detection_from_mask(
         occluded=occluded,
         instance_hint=instance_hint,
         mask=mask,
+        top_hull_xy=cv2.convexHull(top[:, :2].astype(np.float32)).reshape(-1, 2).astype(np.float64),
     )
