@@ -122,8 +122,9 @@ def rank_candidates(
     include_blocked: bool = False,
 ) -> list[Candidate]:
     """The targets ``me`` may take now, best first (``include_blocked``: also those only other robots are in
-    the way of), those the others were in the way of when last tried (and still are) last. Never one another robot has claimed or holds (or perhaps a view of it), one seen only in part or
-    before what lay on it was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for."""
+    the way of); last, those the others were in the way of when last tried and still are (``HoldOffs.is_stuck``).
+    Never one another robot has claimed or holds (or perhaps a view of it), one seen only in part or before what
+    lay on it was lifted, one under another, one out of reach, or one of a class ``me`` has no bin for."""
     if not active:
         return []
     others = list(others)

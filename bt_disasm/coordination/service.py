@@ -104,7 +104,7 @@ class Coordinator:
                 h.give_up(robot, track_id)
                 return
         secs = self.params.blocked_hold_s if blocked else self.params.unreachable_hold_s
-        self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked, frozenset(blockers))
+        self.holdoffs.hold_off(robot, track_id, now + secs, now, blocked, blockers)
 
     def held_fast(self, track_id: int, now: float) -> None:
         """A cup sealed on the track's object and it would not come up: something holds it down that no robot has

@@ -167,5 +167,6 @@ def detection_from_mask(
         occluded=occluded,
         instance_hint=instance_hint,
         mask=mask,
-        top_hull_xy=cv2.convexHull(top[:, :2].astype(np.float32)).reshape(-1, 2).astype(np.float64),
+        # only a view cut at its border grows a track by its outline (WorldModel.update): no hull for the others
+        top_hull_xy=cv2.convexHull(top[:, :2].astype(np.float32)).reshape(-1, 2).astype(np.float64) if partial else None,
     )
