@@ -319,48 +319,96 @@ def _print_report(console: Console, report: dict) -> None:
 
 
 def _eval_cmd(args: argparse.Namespace) -> int:
-    from .learned.evaluate import evaluate, meets_targets, write_report
+    from .learned.evaluate import evaluate, meets_targets, pooled, write_report
     from .learned.infer import LearnedPerception
 
     console, err = Console(), Console(stderr=True)
-    if args.data and "," in args.data:
-        err.print(f"[red]eval --data takes one dataset folder per call, got '{args.data}'[/red]")
-        return 2
     pack = getattr(args, "pack", None)  # unset: the shipped pack
     if _pack_arg_error(pack, err):
         return 2
-    folder = Path(args.data) if args.data else None
-    if folder is not None and pack and (folder / "meta.json").is_file():
-        got = json.loads((folder / "meta.json").read_text()).get("pack_arg")
-        if got != pack:
-            err.print(f"[red]{folder} holds images of {got or 'the shipped pack'}, not --pack {pack}[/red]")
+    several = bool(args.data) and "," in args.data
+    folders = [Path(f) for f in args.data.split(",") if f] if args.data else [None]
+    for folder in folders:
+        if folder is not None and pack and (folder / "meta.json").is_file():
+            got = json.loads((folder / "meta.json").read_text()).get("pack_arg")
+            if got != pack:
+                err.print(f"[red]{folder} holds images of {got or 'the shipped pack'}, not --pack {pack}[/red]")
+                return 2
+    if several:  # existing sets only: a missing one is an error, not a new set rendered under that name
+        sets = [_load(f, err) for f in folders]
+        if any(ds is None for ds in sets):
             return 2
-    if folder is None or not (folder / "meta.json").is_file():
-        folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell, pack)
-    ds = _load(folder, err)
-    if ds is None:
-        return 2
+    else:
+        folder = folders[0]
+        if folder is None or not (folder / "meta.json").is_file():
+            folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell, pack)
+        folders = [folder]
+        sets = [_load(folder, err)]
+        if sets[0] is None:
+            return 2
     if args.limit:
         from .learned.dataset import load_dataset
 
-        ds = load_dataset(folder, limit=args.limit)
+        sets = [load_dataset(f, limit=args.limit) for f in folders]
     try:
-        perc = LearnedPerception(weights=args.weights, threads=args.threads if args.threads is not None else auto_threads(), backend=args.backend)
+        perc = LearnedPerception(
+            weights=args.weights, threads=args.threads if args.threads is not None else auto_threads(),
+            backend=getattr(args, "backend", "auto"),
+        )
     except FileNotFoundError as e:
         err.print(f"[red]{e}[/red]")
         return 2
     if perc.backend_note:
         err.print(f"[yellow]{perc.backend_note}[/yellow]")
+    reports = []
     with _progress(err, args.quiet) as prog:
-        task = prog.add_task("evaluating", total=len(ds), info="")
-        report = evaluate(perc, ds, lambda n: prog.advance(task, n))
+        task = prog.add_task("evaluating", total=sum(len(ds) for ds in sets), info="")
+        for folder, ds in zip(folders, sets):
+            prog.update(task, info=folder.name)
+            reports.append(evaluate(perc, ds, lambda n: prog.advance(task, n)))
+    report = reports[0] if not several else pooled(perc, reports)
+    if several:
+        _print_sets(console, folders, sets, reports)
+        console.print(f"[bold]pooled over the {len(sets)} sets[/bold]")
     _print_report(console, report)
     bad = meets_targets(report)
     console.print("targets: all met" if not bad else f"targets not met: {'; '.join(bad)}")
+    if several:
+        short = [f"{f.name}: {'; '.join(b)}" for f, r in zip(folders, reports) if (b := meets_targets(r))]
+        console.print("each set alone: " + ("all met" if not short else "not met on " + " | ".join(short)))
+        report["sets"] = [
+            dict({k: v for k, v in r.items() if not k.startswith("_")}, folder=str(f), cell=ds.meta.get("options", {}).get("cell", DEFAULT_CELL),
+                 meets_targets=not meets_targets(r))
+            for f, ds, r in zip(folders, sets, reports)
+        ]
     if args.report:
-        plots = write_report(report, Path(args.report), ds)
+        plots = write_report(report, Path(args.report), sets[0])
         console.print(f"report: {args.report}" + (f"; plots: {', '.join(str(p) for p in plots)}" if plots else ""))
     return 0 if not bad else 1
+
+
+def _print_sets(console: Console, folders: list[Path], sets: list, reports: list[dict]) -> None:
+    """One row per set: each class's precision over recall and its targets, a figure below the target in red."""
+    from rich.table import Table
+
+    from .learned.evaluate import _SHORT, CLASSES
+
+    t = Table(title="each set: precision / recall (targets)")
+    t.add_column("set", overflow="fold")
+    t.add_column("images", justify="right")
+    for c in CLASSES:
+        t.add_column(_SHORT[c], justify="right")
+    for f, ds, r in zip(folders, sets, reports):
+        row = []
+        for c in CLASSES:
+            v = r["classes"][c]
+            if not v["targets"] and not v["fp"]:
+                row.append("-")
+                continue
+            figs = ["-" if x is None else (f"[red]{x:.3f}[/red]" if x < 0.95 and v["targets"] else f"{x:.3f}") for x in (v["precision"], v["recall"])]
+            row.append(f"{figs[0]}\n{figs[1]}\n({v['targets']})")
+        t.add_row(f.name, str(len(ds)), *row)
+    console.print(t)
 
 
 def _export_cmd(args: argparse.Namespace) -> int:
@@ -451,7 +499,11 @@ def register(sub) -> None:
 
     e = ps.add_parser("eval", help="evaluate on held-out seeds: per-class P/R/IoU, grasp error, timing")
     e.add_argument("--weights", default=None, help="weights file (default: the shipped assets/models/segnet_rgbd.pt)")
-    e.add_argument("--data", default=None, help="dataset folder (default: render --seed/--count/--cell into runs/perception)")
+    e.add_argument(
+        "--data", default=None,
+        help="dataset folder (default: render --seed/--count/--cell into runs/perception), or several existing ones "
+        "comma-separated (A,B,C: a row per set, then the figures pooled over all of them; the targets are judged on the pool)",
+    )
     e.add_argument("--cell", default=DEFAULT_CELL, help="cell to render the default held-out set in (with --seed/--count)")
     e.add_argument("--seed", type=int, default=DEFAULT_EVAL_SEED)
     e.add_argument("--count", type=int, default=DEFAULT_EVAL_COUNT)

@@ -119,9 +119,24 @@ def test_cli_multi_folder_train_and_calibrate(two_sets, tmp_path):
     assert commands._train_cmd(Namespace(**{**vars(args), "data": f"{a},{missing}"})) == 2
     assert commands._train_cmd(Namespace(**{**vars(args), "eval_data": f"{missing},{b}"})) == 2
     assert not missing.exists()
-    # eval reads one folder per call: a list is an error, not a new dataset rendered into a folder named "a,b"
-    assert commands._eval_cmd(Namespace(data=f"{a},{b}", seed=1001, count=2, cell="ur10_x2", limit=0, weights=None, threads=1, report=None, quiet=True)) == 2
-    assert not (tmp_path / f"{a.name},{b.name}").exists()
+    # eval over several sets: a row per set, then the pool, whose counts are the sets' counts added
+    ev = dict(seed=1001, count=2, cell="ur10_x2", limit=0, weights=str(out), threads=1, quiet=True)
+    one = [tmp_path / "a.json", tmp_path / "b.json"]
+    for folder, rep in zip((a, b), one):
+        commands._eval_cmd(Namespace(data=str(folder), report=str(rep), **ev))
+    both = tmp_path / "ab.json"
+    commands._eval_cmd(Namespace(data=f"{a},{b}", report=str(both), **ev))
+    pool, parts = json.loads(both.read_text()), [json.loads(r.read_text()) for r in one]
+    assert pool["images"] == sum(r["images"] for r in parts) == 5
+    assert [s["folder"] for s in pool["sets"]] == [str(a), str(b)] and pool["sets"][1]["cell"] == "ur10_x3"
+    for c, v in pool["classes"].items():
+        for k in ("targets", "tp", "fp", "fn"):
+            assert v[k] == sum(r["classes"][c][k] for r in parts), (c, k)
+        assert [s["classes"][c]["tp"] for s in pool["sets"]] == [r["classes"][c]["tp"] for r in parts]
+    assert pool["grasp_error_mm"]["n"] == sum(r["grasp_error_mm"]["n"] for r in parts)
+    # a list names existing sets only: a missing one is an error, not a new dataset rendered under its name
+    assert commands._eval_cmd(Namespace(data=f"{a},{missing}", report=None, **ev)) == 2
+    assert not missing.exists() and not (tmp_path / f"{a.name},{missing.name}").exists()
 
 
 def test_cli_dataset_cell(tmp_path):

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
@@ -167,24 +167,100 @@ def _iou(a: np.ndarray, b: np.ndarray) -> float:
     return inter / max(1, np.count_nonzero(a | b))
 
 
+@dataclass
+class Tally:
+    """What an evaluation counted, image by image: kept raw so that the tallies of several sets (other cells,
+    stages, packs) pool into one report by adding counts, not by averaging each set's ratios."""
+
+    per_class: dict[int, dict] = field(default_factory=lambda: {c: {"tp": 0, "fp": 0, "fn": 0, "ious": []} for c in range(len(CLASSES))})
+    scored: dict[int, list[tuple[float, bool]]] = field(default_factory=lambda: {c: [] for c in range(len(CLASSES))})
+    n_targets: np.ndarray = field(default_factory=lambda: np.zeros(len(CLASSES), int))
+    grasp_err: list[float] = field(default_factory=list)
+    oracle_err: list[float] = field(default_factory=list)
+    times: list[float] = field(default_factory=list)  # segmentation + detections, s
+    seg_times: list[float] = field(default_factory=list)  # segmentation only, s
+    parts: dict[str, list[float]] = field(default_factory=dict)
+    shown: list = field(default_factory=list)
+    images: int = 0
+    n_carried: int = 0
+    seeds: list = field(default_factory=list)
+
+    def add(self, other: "Tally") -> None:
+        for c, pc in other.per_class.items():
+            for k in ("tp", "fp"):
+                self.per_class[c][k] += pc[k]
+            self.per_class[c]["ious"] += pc["ious"]
+            self.scored[c] += other.scored[c]
+        self.n_targets += other.n_targets
+        for k in ("grasp_err", "oracle_err", "times", "seg_times", "seeds"):
+            getattr(self, k).extend(getattr(other, k))
+        for k, v in other.parts.items():
+            self.parts.setdefault(k, []).extend(v)
+        if not self.images:  # the images shown are the first set's (the plots index into one set)
+            self.shown = list(other.shown)
+        self.images += other.images
+        self.n_carried += other.n_carried
+
+    def report(self, perception) -> dict:
+        classes = {}
+        for c in range(len(CLASSES)):
+            pc = self.per_class[c]
+            tp, fp = pc["tp"], pc["fp"]
+            fn = int(self.n_targets[c]) - tp
+            classes[CLASSES[c]] = {
+                "precision": round(tp / (tp + fp), 4) if tp + fp else None,
+                "recall": round(tp / (tp + fn), 4) if tp + fn else None,
+                "mask_iou": round(float(np.mean(pc["ious"])), 4) if pc["ious"] else None,
+                "targets": int(self.n_targets[c]),
+                "tp": tp,
+                "fp": fp,
+                "fn": fn,
+            }
+        ge = np.array(self.grasp_err) * 1000
+        oe = np.array(self.oracle_err) * 1000
+        ms = np.array(self.times) * 1000
+        seg_ms = np.array(self.seg_times) * 1000
+        return {
+            "images": self.images,
+            "dataset_seed": self.seeds[0] if len(self.seeds) == 1 else self.seeds,
+            "iou_threshold": IOU_THRESHOLD,
+            "score_threshold": perception.score_threshold,
+            "carried_ignored": self.n_carried,
+            "classes": classes,
+            "grasp_error_mm": {
+                "median": round(float(np.median(ge)), 3) if len(ge) else None,
+                "p95": round(float(np.percentile(ge, 95)), 3) if len(ge) else None,
+                "n": int(len(ge)),
+                "oracle_median": round(float(np.median(oe)), 3) if len(oe) else None,
+                "oracle_p95": round(float(np.percentile(oe, 95)), 3) if len(oe) else None,
+            },
+            # image -> instance masks (the model's work), median over frames
+            "ms_per_frame": round(float(np.median(seg_ms)), 2),
+            "ms_per_frame_p95": round(float(np.percentile(seg_ms, 95)), 2),
+            # ... plus detection_from_mask on every instance (the path the oracle shares)
+            "ms_per_frame_with_detections": round(float(np.median(ms)), 2),
+            # the parts of ms_per_frame (medians): inputs (height map, normalisation), network, instance grouping
+            "ms_parts": {k: round(float(np.median(v)), 2) for k, v in self.parts.items()},
+            "ms_per_frame_with_detections_p95": round(float(np.percentile(ms, 95)), 2),
+            "load_s": round(float(getattr(perception, "load_s", float("nan"))), 3),
+            "backend": getattr(perception, "backend", None),
+            "_plots": {"shown": self.shown, "scored": self.scored, "n_targets": self.n_targets.tolist()},
+            "_tally": self,
+        }
+
+
 def evaluate(
     perception,
     ds: Dataset,
     progress: Callable[[int], None] | None = None,
     keep_images: int = 12,
 ) -> dict:
-    """Run ``perception`` (a LearnedPerception) over ``ds``; returns the report dict (plus '_plots' data)."""
-    C = len(CLASSES)
-    per_class = {c: {"tp": 0, "fp": 0, "fn": 0, "ious": []} for c in range(C)}
-    scored: dict[int, list[tuple[float, bool]]] = {c: [] for c in range(C)}  # (score, is_tp) for PR curves
-    n_targets = np.zeros(C, int)
-    grasp_err, oracle_err = [], []
-    times, seg_times = [], []
-    shown = []
+    """Run ``perception`` (a LearnedPerception) over ``ds``; returns the report dict (plus '_plots' data, and
+    '_tally', what ``pooled`` adds up)."""
+    tally = Tally(seeds=[ds.meta.get("seed")])
+    per_class, scored, n_targets = tally.per_class, tally.scored, tally.n_targets
     perception.robot_bodies = {FAKE_ROBOT_BODY}
     truth = TruthBuilder(ds)
-    n_carried = 0
-    parts: dict[str, list[float]] = {}
     thr = perception.score_threshold
     for i in range(len(ds)):
         img = camera_image(ds, i)
@@ -193,19 +269,19 @@ def evaluate(
         if hasattr(perception, "set_tray"):
             perception.set_tray(truth.tray(i))  # the height limits over the tray this image shows
         targets, ignored, carried = gt.targets, gt.ignored, gt.carried
-        n_carried += len(carried)
+        tally.n_carried += len(carried)
         # predictions (timed like the loop: segmentation + detections)
         t = time.perf_counter()
         insts = perception.segment(img)
-        seg_times.append(time.perf_counter() - t)
+        tally.seg_times.append(time.perf_counter() - t)
         for k, v in getattr(perception, "last_timing", {}).items():
-            parts.setdefault(k, []).append(v)
+            tally.parts.setdefault(k, []).append(v)
         preds: list[_Pred] = []
         for inst in insts:
             det = perception.detection(inst, img, blocked)
             if det is not None:
                 preds.append(_Pred(inst.class_index, inst.score, inst.mask, det.grasp_point))
-        times.append(time.perf_counter() - t)
+        tally.times.append(time.perf_counter() - t)
         preds.sort(key=lambda q: -q.score)
         for ci, *_ in targets:
             n_targets[ci] += 1
@@ -236,57 +312,25 @@ def evaluate(
             per_class[q.cls]["ious"].append(best_iou)
             ci, m, top, det = targets[best]
             if not det.partial:
-                grasp_err.append(float(np.linalg.norm(q.grasp - top)))
-                oracle_err.append(float(np.linalg.norm(det.grasp_point - top)))
-        if len(shown) < keep_images:
-            shown.append((i, [(q.cls, q.score, q.mask) for q in preds if q.score >= thr]))
+                tally.grasp_err.append(float(np.linalg.norm(q.grasp - top)))
+                tally.oracle_err.append(float(np.linalg.norm(det.grasp_point - top)))
+        if len(tally.shown) < keep_images:
+            tally.shown.append((i, [(q.cls, q.score, q.mask) for q in preds if q.score >= thr]))
+        tally.images += 1
         if progress:
             progress(1)
-    classes = {}
-    for c in range(C):
-        pc = per_class[c]
-        tp, fp = pc["tp"], pc["fp"]
-        fn = int(n_targets[c]) - tp
-        classes[CLASSES[c]] = {
-            "precision": round(tp / (tp + fp), 4) if tp + fp else None,
-            "recall": round(tp / (tp + fn), 4) if tp + fn else None,
-            "mask_iou": round(float(np.mean(pc["ious"])), 4) if pc["ious"] else None,
-            "targets": int(n_targets[c]),
-            "tp": tp,
-            "fp": fp,
-            "fn": fn,
-        }
-    ge = np.array(grasp_err) * 1000
-    oe = np.array(oracle_err) * 1000
-    ms = np.array(times) * 1000
-    seg_ms = np.array(seg_times) * 1000
-    report = {
-        "images": len(ds),
-        "dataset_seed": ds.meta.get("seed"),
-        "iou_threshold": IOU_THRESHOLD,
-        "score_threshold": thr,
-        "carried_ignored": n_carried,
-        "classes": classes,
-        "grasp_error_mm": {
-            "median": round(float(np.median(ge)), 3) if len(ge) else None,
-            "p95": round(float(np.percentile(ge, 95)), 3) if len(ge) else None,
-            "n": int(len(ge)),
-            "oracle_median": round(float(np.median(oe)), 3) if len(oe) else None,
-            "oracle_p95": round(float(np.percentile(oe, 95)), 3) if len(oe) else None,
-        },
-        # image -> instance masks (the model's work), median over frames
-        "ms_per_frame": round(float(np.median(seg_ms)), 2),
-        "ms_per_frame_p95": round(float(np.percentile(seg_ms, 95)), 2),
-        # ... plus detection_from_mask on every instance (the path the oracle shares)
-        "ms_per_frame_with_detections": round(float(np.median(ms)), 2),
-        # the parts of ms_per_frame (medians): inputs (height map, normalisation), network, instance grouping
-        "ms_parts": {k: round(float(np.median(v)), 2) for k, v in parts.items()},
-        "ms_per_frame_with_detections_p95": round(float(np.percentile(ms, 95)), 2),
-        "load_s": round(float(getattr(perception, "load_s", float("nan"))), 3),
-        "backend": getattr(perception, "backend", None),
-        "_plots": {"shown": shown, "scored": scored, "n_targets": n_targets.tolist()},
-    }
-    return report
+    return tally.report(perception)
+
+
+def pooled(perception, reports: list[dict]) -> dict:
+    """One report over several sets' images (each an ``evaluate`` report): counts added, medians over every frame.
+
+    Why: a held-out set per cell and stage holds 20-150 objects of a class, where one object more or less moves
+    a figure by 1-5 points; the pooled figure is the one over every view the robots have."""
+    total = Tally()
+    for r in reports:
+        total.add(r["_tally"])
+    return total.report(perception)
 
 
 def meets_targets(report: dict) -> list[str]:
