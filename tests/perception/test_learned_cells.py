@@ -119,8 +119,14 @@ def test_cli_multi_folder_train_and_calibrate(two_sets, tmp_path):
     assert commands._train_cmd(Namespace(**{**vars(args), "data": f"{a},{missing}"})) == 2
     assert commands._train_cmd(Namespace(**{**vars(args), "eval_data": f"{missing},{b}"})) == 2
     assert not missing.exists()
-    # eval over several sets: a row per set, then the pool, whose counts are the sets' counts added
-    ev = dict(seed=1001, count=2, cell="ur10_x2", limit=0, weights=str(out), threads=1, quiet=True)
+
+
+def test_cli_eval_pools_several_sets(two_sets, tmp_path):
+    """``eval --data A,B``: a row per set, then the pool, whose counts are the sets' counts added."""
+    from bt_disasm.perception import commands
+
+    a, b = two_sets
+    ev = dict(seed=1001, count=2, cell="ur10_x2", limit=0, weights=None, threads=1, quiet=True)
     one = [tmp_path / "a.json", tmp_path / "b.json"]
     for folder, rep in zip((a, b), one):
         commands._eval_cmd(Namespace(data=str(folder), report=str(rep), **ev))
@@ -129,12 +135,14 @@ def test_cli_multi_folder_train_and_calibrate(two_sets, tmp_path):
     pool, parts = json.loads(both.read_text()), [json.loads(r.read_text()) for r in one]
     assert pool["images"] == sum(r["images"] for r in parts) == 5
     assert [s["folder"] for s in pool["sets"]] == [str(a), str(b)] and pool["sets"][1]["cell"] == "ur10_x3"
+    assert sum(v["tp"] for v in pool["classes"].values()) > 0  # the shipped weights find objects in these scenes
     for c, v in pool["classes"].items():
         for k in ("targets", "tp", "fp", "fn"):
             assert v[k] == sum(r["classes"][c][k] for r in parts), (c, k)
         assert [s["classes"][c]["tp"] for s in pool["sets"]] == [r["classes"][c]["tp"] for r in parts]
     assert pool["grasp_error_mm"]["n"] == sum(r["grasp_error_mm"]["n"] for r in parts)
     # a list names existing sets only: a missing one is an error, not a new dataset rendered under its name
+    missing = tmp_path / "nothing"
     assert commands._eval_cmd(Namespace(data=f"{a},{missing}", report=None, **ev)) == 2
     assert not missing.exists() and not (tmp_path / f"{a.name},{missing.name}").exists()
 
