@@ -79,6 +79,7 @@ class RankTargets(DisasmBehaviour):
             sv.give_back(robot, self.now, zones=False)
             self.objects_written()
         cands = self.candidates()
+        self.coordinator.chose(robot, bool(cands))
         if not cands:
             self.feedback_message = "no reachable candidate"
             return py_trees.common.Status.FAILURE

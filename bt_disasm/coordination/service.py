@@ -45,6 +45,7 @@ class Coordinator:
     held_down: set[int] = field(default_factory=set)  # tracks a cup sealed on that would not come up, until something is removed
     _removed: int = 0  # objects removed at the last update (a change ends the targets given up)
     out_of_work: set[str] = field(default_factory=set)  # robots that found no work left and have not moved since
+    idle: set[str] = field(default_factory=set)  # robots whose last choice found nothing to take, until they choose or move
 
     def __post_init__(self) -> None:
         if self.watchdog is None:
@@ -62,7 +63,16 @@ class Coordinator:
         self.refreshed.pop(robot, None)
         self.last_commit[robot] = now
         self.out_of_work.discard(robot)
+        self.idle.discard(robot)
         self.holdoffs.moved_on(robot)
+
+    def chose(self, robot: str, found: bool) -> None:
+        """``robot`` chose a target (``found``) or found nothing to take now: such a robot stands still of its own
+        accord, so a robot it is in the way of need not wait to see whether it goes on (``update``)."""
+        if found:
+            self.idle.discard(robot)
+        else:
+            self.idle.add(robot)
 
     def no_work_left(self, robot: str) -> list[str]:
         """``robot`` found no work left; the robots still up that have not found the same (empty: all may stop).
@@ -198,7 +208,8 @@ class Coordinator:
                 why = "has its object" if done else "no longer waits on it" if moved_on else f"still waits; the order stood {p.park_hold_max_s:.0f} s, the most"
                 said.append(f"{robot} may come back ({b} {why})")
         free = {r for r in hands_free if r not in self.orders and r not in self.down}
-        decided = self.graph.resolve(now, p.yield_after_s, settled, free, list(self.robots), set(self.orders))
+        idle = {r for r in self.idle if r in at_rest and r not in self.down}
+        decided = self.graph.resolve(now, p.yield_after_s, settled, free, list(self.robots), set(self.orders), idle)
         if decided is not None:
             yielder, beneficiary, reason = decided
             self.orders[yielder] = YieldOrder(yielder, beneficiary, reason, now, self.grasps.get(beneficiary, 0))

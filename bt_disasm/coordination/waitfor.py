@@ -88,7 +88,8 @@ class WaitForGraph:
         return sorted(out)
 
     def resolve(
-        self, now: float, bound_s: float, at_rest: set[str], can_yield: set[str], order: list[str], yielding: set[str] = frozenset()
+        self, now: float, bound_s: float, at_rest: set[str], can_yield: set[str], order: list[str], yielding: set[str] = frozenset(),
+        idle: set[str] = frozenset(),
     ) -> tuple[str, str, str] | None:
         """The robot that must get out of the way now, as (yielder, beneficiary, reason), or None.
 
@@ -99,11 +100,17 @@ class WaitForGraph:
           one of lowest priority);
         - else a chain of waits ending in a robot at rest that waits on nobody (idle): that robot;
         robots still moving are waited for (their motion ends), and so is a wait that involves a robot already
-        ``yielding`` (it is being resolved)."""
+        ``yielding`` (it is being resolved).
+
+        ``idle``: robots standing still that found nothing to take. A wait on them alone counts at once, and they
+        count as at rest at once: the bound is for robots that pause between moves and go on by themselves, and a
+        robot with nothing to take does not (four robots round a cover that only one has a bin for: the one that
+        takes it waited 1.5 s for a neighbour's home pose, every episode)."""
         rank = {n: i for i, n in enumerate(order)}
         for waiter in sorted(self.edges, key=lambda n: (self.waited_since(n), rank.get(n, len(rank)))):
             since = self.waited_since(waiter)
-            if since is None or now - since < bound_s or waiter not in at_rest or waiter in yielding:
+            on_idle = bool(self.blockers(waiter)) and all(b in idle for b in self.blockers(waiter))
+            if since is None or waiter in yielding or not on_idle and (now - since < bound_s or waiter not in at_rest):
                 continue
             cycle = self.cycle_from(waiter)
             if cycle is not None:
@@ -118,7 +125,7 @@ class WaitForGraph:
                 return yielder, waiting_on_it, "cycle " + " -> ".join(cycle + [cycle[0]])
             if any(b in yielding for b in self.blockers(waiter)):
                 continue
-            direct = [b for b in self.blockers(waiter) if b in at_rest and b in can_yield]
+            direct = [b for b in self.blockers(waiter) if (b in at_rest or b in idle) and b in can_yield]
             if direct:
                 yielder = max(direct, key=lambda n: rank.get(n, len(rank)))
                 state = "waits on others itself" if self.waiting(yielder) else "waits on nobody"

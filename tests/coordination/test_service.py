@@ -210,3 +210,25 @@ def test_a_blocked_target_stays_last_in_line_until_a_robot_in_its_way_commits_a_
     assert c.holdoffs.is_stuck("ur10_1", 7)
     c.committed("ur10_2", 2.0)
     assert not c.holdoffs.is_stuck("ur10_1", 7)
+
+
+def test_a_robot_in_the_way_that_found_nothing_to_take_yields_at_once_and_choosing_again_ends_that():
+    co = Coordinator(CoordinationParams(yield_after_s=1.5, stall_s=10.0), ROBOTS)
+    both = set(ROBOTS)
+    co.chose("ur10_2", found=False)  # the cover is ur10_1's alone: ur10_2 has nothing to take
+    co.blocked("ur10_1", {"ur10_2"}, "pregrasp (battery_top#1)", "rest pose", 0.0)
+    said = co.update(0.0, both, both, 0)
+    assert said and co.yield_order("ur10_2").beneficiary == "ur10_1"
+    # a robot that chose a target again is given the bound like any other
+    co2 = Coordinator(CoordinationParams(yield_after_s=1.5, stall_s=10.0), ROBOTS)
+    co2.chose("ur10_2", found=False)
+    co2.chose("ur10_2", found=True)
+    co2.blocked("ur10_1", {"ur10_2"}, "pregrasp (battery_top#1)", "rest pose", 0.0)
+    assert co2.update(0.0, both, both, 0) == [] and co2.yield_order("ur10_2") is None
+    assert co2.update(1.6, both, both, 0) and co2.yield_order("ur10_2") is not None
+    # and so is one that moved since it found nothing
+    co3 = Coordinator(CoordinationParams(yield_after_s=1.5, stall_s=10.0), ROBOTS)
+    co3.chose("ur10_2", found=False)
+    co3.committed("ur10_2", 0.0)
+    co3.blocked("ur10_1", {"ur10_2"}, "pregrasp (battery_top#1)", "rest pose", 0.1)
+    assert co3.update(0.1, both, both, 0) == []

@@ -74,3 +74,16 @@ def test_a_continued_wait_keeps_its_start_and_a_cleared_one_is_gone():
     assert g.blockers("r1") == ["r3"]
     g.clear("r1")
     assert not g.waiting("r1") and g.describe(6.0) == []
+
+
+def test_a_wait_on_robots_with_nothing_to_take_is_resolved_at_once():
+    g = _graph(("r1", "r2"), since=0.0)
+    # r2 found nothing to take: it stands still of its own accord, so r1 need not wait the bound to see it go on
+    assert g.resolve(0.0, 1.5, set(), {"r1", "r2"}, ORDER, idle={"r2"})[:2] == ("r2", "r1")
+    # a robot merely pausing between moves is given the bound, as before
+    assert g.resolve(0.0, 1.5, {"r1", "r2"}, {"r1", "r2"}, ORDER) is None
+    # one idle blocker among others still moving: the wait is the others' too, and they go on by themselves
+    g = _graph(("r1", "r2"), ("r1", "r3"), since=0.0)
+    assert g.resolve(0.0, 1.5, set(), set(ORDER), ORDER, idle={"r2"}) is None
+    # an idle robot holding an object cannot yield: nothing is decided for it
+    assert _graph(("r1", "r2")).resolve(0.0, 1.5, set(), {"r1"}, ORDER, idle={"r2"}) is None
