@@ -46,11 +46,12 @@ def test_a_users_first_tree_puts_away_what_it_still_holds_after_its_move_to_the_
     # generated:308, x2: ur10_1's move to the bin with a leaf cell was blocked by ur10_2; the tree has no branch
     # for an object still held, so ur10_1 went on to pregrasps of new targets with the cell on its cup, failed
     # each, and the watchdog ended the run at 9/14. RankTargets now chooses what the robot holds, the steps up to
-    # the grasp see it done, and the move to the bin is tried again.
+    # the grasp see it done, and the move to the bin is tried again. (Since a robot with nothing to take yields at
+    # once, generated:308 takes other turns and the move is no longer blocked; generated:324 has the same at 61 s.)
     tree = Path(__file__).parent / "data" / "user_trees" / "simple.yaml"
-    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:308", perception="learned", seed=0, time_limit_s=300.0))
+    r = run_episode(RunOptions(tree=str(tree), cell="ur10_x2", pack="generated:324", perception="learned", seed=0, time_limit_s=300.0))
     assert r["stall"] is None and r["collisions"] == 0
-    assert r["removed"] == r["total"] == r["in_correct_bin"] == 14
+    assert r["removed"] == r["total"] == r["in_correct_bin"] == 25
     assert any("blocked by another robot" in text and ".to_bin:" in text for _, _, text in r["events"])
 
 
