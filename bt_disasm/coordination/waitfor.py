@@ -105,7 +105,7 @@ class WaitForGraph:
         ``idle``: robots standing still that found nothing to take. A wait on them alone counts at once, and they
         count as at rest at once: the bound is for robots that pause between moves and go on by themselves, and a
         robot with nothing to take does not (four robots round a cover that only one has a bin for: the one that
-        takes it waited 1.5 s for a neighbour's home pose, every episode)."""
+        takes it waited the bound for a neighbour's home pose before that neighbour was told to move)."""
         rank = {n: i for i, n in enumerate(order)}
         for waiter in sorted(self.edges, key=lambda n: (self.waited_since(n), rank.get(n, len(rank)))):
             since = self.waited_since(waiter)
