@@ -108,8 +108,8 @@ class WaitForGraph:
         takes it waited the bound for a neighbour's home pose before that neighbour was told to move)."""
         rank = {n: i for i, n in enumerate(order)}
         for waiter in sorted(self.edges, key=lambda n: (self.waited_since(n), rank.get(n, len(rank)))):
-            since = self.waited_since(waiter)
-            on_idle = bool(self.blockers(waiter)) and all(b in idle for b in self.blockers(waiter))
+            since, blockers = self.waited_since(waiter), self.blockers(waiter)
+            on_idle = bool(blockers) and all(b in idle for b in blockers)
             if since is None or waiter in yielding or not on_idle and (now - since < bound_s or waiter not in at_rest):
                 continue
             cycle = self.cycle_from(waiter)
@@ -123,9 +123,9 @@ class WaitForGraph:
                 i = cycle.index(yielder)
                 waiting_on_it = cycle[i - 1]  # the member whose wait it is in
                 return yielder, waiting_on_it, "cycle " + " -> ".join(cycle + [cycle[0]])
-            if any(b in yielding for b in self.blockers(waiter)):
+            if any(b in yielding for b in blockers):
                 continue
-            direct = [b for b in self.blockers(waiter) if (b in at_rest or b in idle) and b in can_yield]
+            direct = [b for b in blockers if (b in at_rest or b in idle) and b in can_yield]
             if direct:
                 yielder = max(direct, key=lambda n: rank.get(n, len(rank)))
                 state = "waits on others itself" if self.waiting(yielder) else "waits on nobody"

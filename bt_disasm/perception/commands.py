@@ -140,13 +140,13 @@ def _dataset_cmd(args: argparse.Namespace) -> int:
     return 0
 
 
-def _load(folder: Path, err: Console):
+def _load(folder: Path, err: Console, limit: int | None = None):
     from .learned.dataset import load_dataset
 
     if not (folder / "meta.json").is_file():
         err.print(f"[red]no dataset at {folder} (meta.json missing); make one with: bt-disasm perception dataset {folder}[/red]")
         return None
-    return load_dataset(folder)
+    return load_dataset(folder, limit)
 
 
 def _train_cmd(args: argparse.Namespace) -> int:
@@ -334,8 +334,9 @@ def _eval_cmd(args: argparse.Namespace) -> int:
             if got != pack:
                 err.print(f"[red]{folder} holds images of {got or 'the shipped pack'}, not --pack {pack}[/red]")
                 return 2
+    limit = args.limit or None  # 0: every image
     if several:  # existing sets only: a missing one is an error, not a new set rendered under that name
-        sets = [_load(f, err) for f in folders]
+        sets = [_load(f, err, limit) for f in folders]
         if any(ds is None for ds in sets):
             return 2
     else:
@@ -343,13 +344,9 @@ def _eval_cmd(args: argparse.Namespace) -> int:
         if folder is None or not (folder / "meta.json").is_file():
             folder = _ensure_dataset(folder, args.seed, args.count, err, args.quiet, args.cell, pack)
         folders = [folder]
-        sets = [_load(folder, err)]
+        sets = [_load(folder, err, limit)]
         if sets[0] is None:
             return 2
-    if args.limit:
-        from .learned.dataset import load_dataset
-
-        sets = [load_dataset(f, limit=args.limit) for f in folders]
     try:
         perc = LearnedPerception(
             weights=args.weights, threads=args.threads if args.threads is not None else auto_threads(),

@@ -172,7 +172,7 @@ class Tally:
     """What an evaluation counted, image by image: kept raw so that the tallies of several sets (other cells,
     stages, packs) pool into one report by adding counts, not by averaging each set's ratios."""
 
-    per_class: dict[int, dict] = field(default_factory=lambda: {c: {"tp": 0, "fp": 0, "fn": 0, "ious": []} for c in range(len(CLASSES))})
+    per_class: dict[int, dict] = field(default_factory=lambda: {c: {"tp": 0, "fp": 0, "ious": []} for c in range(len(CLASSES))})
     scored: dict[int, list[tuple[float, bool]]] = field(default_factory=lambda: {c: [] for c in range(len(CLASSES))})
     n_targets: np.ndarray = field(default_factory=lambda: np.zeros(len(CLASSES), int))
     grasp_err: list[float] = field(default_factory=list)
