@@ -145,6 +145,7 @@ class VacuumGrasp(DisasmBehaviour):
                 # lift and twist are committed: succeed now, not when they have run, so the move to the bin
                 # is planned from where they end and committed behind them, and the other robots see this
                 # arm's whole way out of the pack in time (they time their own moves in right behind it)
+                sv.removals.lifted(robot, self._segment.end if self._segment is not None else self.now)
                 return py_trees.common.Status.SUCCESS
 
     def _weigh(self, gripper) -> None:

@@ -10,6 +10,7 @@ OMPL keep global state), several at a time.
 
 from __future__ import annotations
 
+import functools
 import json
 import statistics
 import time
@@ -101,7 +102,7 @@ def _one(cfg: Config, seed: int, speed: float, planner: str | None, perception: 
         "planner": r["planner"],
         "charge_compute": charge_compute,
         "compute_charged_s": r.get("compute_charged_s"),
-        "objects": [{k: o[k] for k in ("name", "robot", "t_start", "t_drop", "removal_time_s", "path_length_m", "in_correct_bin", "bin", "reason", "held_by")} for o in r["objects"]],
+        "objects": [{k: o[k] for k in ("name", "robot", "t_start", "t_grasp", "t_lifted", "t_drop", "t_end", "removal_time_s", "path_length_m", "in_correct_bin", "bin", "reason", "held_by")} for o in r["objects"]],
         "path_m": {n: v["path_length_m"] for n, v in r["robots"].items()},
         "activity": r.get("activity"),
         "wall_breakdown_s": r.get("wall_breakdown_s"),
@@ -208,6 +209,42 @@ def speedup_bound(one_robot: list[dict], n: int) -> float | None:
     return statistics.median(bounds) if bounds else None
 
 
+def scheduled_speedup(one_robot: list[dict], cell: str) -> float | None:
+    """What ``cell``'s robots would gain over one robot if they never got in each other's way, median over
+    packs and seeds (``coordination.bounds.scheduled_s``: the one-robot run's picks scheduled over the cell's
+    robots, each object only by a robot with its bin and in reach). Between the bound and what a cell reaches:
+    the gap down to it is the cost of whole picks, the lone cover robot and lifts; the gap below it, the arms'."""
+    from .config import load_cell
+    from .coordination.bounds import must_go_first, scheduled_s, takers
+
+    try:
+        c = load_cell(cell)
+    except (OSError, ValueError):  # a cell that does not load was reported before the runs; here it only has no figure
+        return None
+    gains = []
+    for r in one_robot:
+        if not r["makespan_s"] or r["removed"] != r["total"] or not r.get("objects"):
+            continue
+        pack = _pack(r["pack"])
+        if pack is None:
+            continue
+        t = scheduled_s(r["objects"], must_go_first(pack), takers(c, pack, c.coordination.reach_fraction), [rb.name for rb in c.robots])
+        if t:
+            gains.append(r["makespan_s"] / t)
+    return statistics.median(gains) if gains else None
+
+
+@functools.lru_cache(maxsize=256)
+def _pack(name: str):
+    """A pack by name, loaded once per process (a generated one takes ~0.3 s to draw); None if it does not load."""
+    from .config import load_pack
+
+    try:
+        return load_pack(name)
+    except (OSError, ValueError):
+        return None
+
+
 def summarize(results: list[dict]) -> dict:
     """Medians per (speed, config) and the ratios the benchmark exists for."""
     out: dict = {}
@@ -245,6 +282,8 @@ def summarize(results: list[dict]) -> dict:
             row["ratio_vs_alternating"] = _per_pack_ratio(rs, alt_rows) if alt_rows else None
             row["speedup_vs_1_robot"] = _per_pack_ratio(rs, one_rows, invert=True) if one_rows else None
             row["speedup_bound"] = speedup_bound(one_rows, row["robots"]) if one_rows else None
+            cell = rs[0].get("cell")
+            row["speedup_scheduled"] = scheduled_speedup(one_rows, cell) if one_rows and cell and row["robots"] > 1 else None
         out[str(speed)] = rows
     return out
 
@@ -253,7 +292,8 @@ def print_summary(summary: dict, console: Console, packs: int = 1) -> None:
     over = f"{packs} packs" if packs > 1 else "seeds"
     for speed, rows in summary.items():
         t = Table(title=f"velocity scaling {speed} — medians over {over} (ratios: median over packs and seeds of the same pack's ratio)")
-        cols = ("configuration", "robots", "completed", "removed %", "makespan s (min-max)", "vs alternating", "speed-up vs 1", "bound", "idle+wait")
+        cols = ("configuration", "robots", "completed", "removed %", "makespan s (min-max)", "vs alternating", "speed-up vs 1", "bound", "scheduled",
+                "idle+wait")
         cols += ("stops", "collisions", "stalls", "min sep m", "wall s/episode (max)")
         for col in cols:
             t.add_column(col, justify="left" if col == "configuration" else "right")
@@ -267,6 +307,7 @@ def print_summary(summary: dict, console: Console, packs: int = 1) -> None:
                 f"{r['ratio_vs_alternating']:.3f}" if r["ratio_vs_alternating"] else "-",
                 f"{r['speedup_vs_1_robot']:.2f}x" if r["speedup_vs_1_robot"] else "-",
                 f"{r['speedup_bound']:.2f}x" if r.get("speedup_bound") else "-",
+                f"{r['speedup_scheduled']:.2f}x" if r.get("speedup_scheduled") else "-",
                 f"{r['idle_fraction_median']:.2f}",
                 str(r["protective_stops"]),
                 str(r["collisions"]),

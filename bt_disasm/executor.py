@@ -378,6 +378,7 @@ class Episode:
                     "robot": rec.robot if rec else None,
                     "t_start": _r(rec.t_start) if rec else None,
                     "t_grasp": _r(rec.t_grasp) if rec and rec.t_grasp is not None else None,
+                    "t_lifted": _r(rec.t_lifted) if rec and rec.t_lifted is not None else None,
                     "t_drop": _r(rec.t_drop) if done else None,
                     "t_end": _r(t_end) if done else None,
                     "removal_time_s": _r(t_end - rec.t_start) if done else None,

@@ -20,6 +20,7 @@ class ObjectRecord:
     t_start: float
     name: str | None = None
     t_grasp: float | None = None
+    t_lifted: float | None = None  # when the lift (and twist) out of the pack end: what lay under it may be picked from then
     t_drop: float | None = None
     t_end: float | None = None
     path_length_m: float = 0.0
@@ -59,6 +60,12 @@ class RemovalLog:
         if rec is not None:
             rec.name, rec.t_grasp = name, t
             rec.object_class = object_class or rec.object_class
+
+    def lifted(self, robot: str, t: float) -> None:
+        """``robot``'s lift (and twist) out of the pack, committed after its grasp, ends at ``t``."""
+        rec = self._current.get(robot)
+        if rec is not None and rec.t_grasp is not None:
+            rec.t_lifted = t
 
     def dropped(self, robot: str, t: float, xy: tuple[float, float] | None = None, height_m: float | None = None) -> None:
         rec = self._current.get(robot)

@@ -98,3 +98,26 @@ def test_bench_runs_the_users_tree(tmp_path):
     runs = {r["label"]: r for r in json.loads(out.read_text())["runs"]}
     assert set(runs) == {"alternating (paper)", "mine, 1 robot"}
     assert runs["mine, 1 robot"]["tree"] == str(tree) and runs["mine, 1 robot"]["removed"] == runs["mine, 1 robot"]["total"] == 5
+
+
+def test_summary_shows_what_the_cell_would_reach_if_its_arms_never_met():
+    """Beside the bound, the one robot's picks scheduled over the cell's robots (``scheduled_s``): at most the
+    bound, more than one robot's, and none for a row without the runs' object times."""
+    from bt_disasm.bench import _pack, scheduled_speedup
+    from bt_disasm.coordination.bounds import must_go_first
+
+    pack = _pack("generated:100")
+    first = must_go_first(pack)
+    t, objects = 0.0, []
+    for o in sorted(pack.objects, key=lambda o: len(first[o.name])):  # an order that lets each go after what it waits on
+        objects.append({"name": o.name, "t_start": t, "t_grasp": t + 2.0, "t_lifted": t + 3.0, "t_end": t + 5.0})
+        t += 5.0
+    one = {**_run("concurrent, 1 robot", 1, "generated:100", t, removed=len(objects)), "total": len(objects), "objects": objects,
+           "cell": "ur10_x1", "critical_path_s": None}
+    two = {**_run("concurrent, 2 robots", 2, "generated:100", t / 1.5, removed=len(objects)), "total": len(objects), "cell": "ur10_x2"}
+    gain = scheduled_speedup([one], "ur10_x2")
+    assert 1.0 < gain <= 2.0
+    rows = summarize([one, two])["1.0"]
+    assert rows["concurrent, 2 robots"]["speedup_scheduled"] == pytest.approx(gain)
+    assert rows["concurrent, 1 robot"]["speedup_scheduled"] is None
+    assert scheduled_speedup([{**one, "objects": []}], "ur10_x2") is None

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from bt_disasm.config import pack_from_data
-from bt_disasm.coordination.bounds import critical_path_s, must_go_first, speedup_bound
+from bt_disasm.coordination.bounds import critical_path_s, must_go_first, scheduled_s, speedup_bound
 
 
 def _pack():
@@ -59,3 +59,48 @@ def test_the_bound_is_the_tightest_of_sharing_out_the_serial_part_and_the_critic
     assert speedup_bound(100.0, 4, serial_s=4.0) == pytest.approx(100.0 / (4.0 + 24.0))
     assert speedup_bound(100.0, 4, serial_s=4.0, critical_s=40.0) == pytest.approx(2.5)
     assert speedup_bound(100.0, 2, serial_s=4.0, critical_s=40.0) == pytest.approx(100.0 / 52.0)  # sharing out binds first
+
+
+def _pick(name, t_start, reach=2.0, lift=1.0, rest=3.0):
+    """A row of a one-robot run: reach and grasp ``reach`` s, lift ``lift`` s, then the rest (carry, drop)."""
+    return {"name": name, "t_start": t_start, "t_grasp": t_start + reach, "t_lifted": t_start + reach + lift, "t_end": t_start + reach + rest}
+
+
+def test_a_schedule_shares_out_whole_picks_and_waits_for_the_lift_above():
+    # the cover, then a stack of two cells and a cell alone; 5 s a pick, the robot free at t_end
+    first = {"Top": set(), "Up": {"Top"}, "Low": {"Top", "Up"}, "Alone": {"Top"}}
+    rows = [_pick("Top", 0), _pick("Up", 5), _pick("Low", 10), _pick("Alone", 15)]
+    both = {n: ["a", "b"] for n in first}
+    # one robot: one pick after the other
+    assert scheduled_s(rows, first, both, ["a"]) == pytest.approx(20.0)
+    # two: the cover lifted at 3 s; b (free) takes Up at 3 (lifted at 6, free at 8), a (free at 5) the cell
+    # alone; Low, once Up is lifted and a robot is free: b at 8, done at 13
+    assert scheduled_s(rows, first, both, ["a", "b"]) == pytest.approx(13.0)
+    # the longer the lift, the later the cell under it: Up lifted at 3 + 2 + 4 = 9, when b has long been free
+    slow = [_pick("Top", 0), _pick("Up", 5, lift=4.0, rest=4.0), _pick("Low", 10), _pick("Alone", 15)]
+    assert scheduled_s(slow, first, both, ["a", "b"]) == pytest.approx(9.0 + 5.0)
+    # never faster than the bound's critical path, nor than sharing out the work
+    t = scheduled_s(rows, first, both, ["a", "b", "c"])
+    assert t >= max(critical_path_s(rows, first), 20.0 / 3)
+
+
+def test_a_schedule_gives_each_object_only_to_robots_that_may_take_it():
+    first = {"Top": set(), "Up": {"Top"}, "Low": {"Top", "Up"}, "Alone": {"Top"}}
+    rows = [_pick("Top", 0), _pick("Up", 5), _pick("Low", 10), _pick("Alone", 15)]
+    only_a = {n: ["a"] for n in first}
+    assert scheduled_s(rows, first, only_a, ["a", "b"]) == pytest.approx(20.0)  # b has a bin for nothing
+    assert scheduled_s(rows, first, {**only_a, "Alone": []}, ["a", "b"]) is None  # nobody may take it
+    unfinished = rows[:3] + [{**_pick("Alone", 15), "t_lifted": None}]
+    assert scheduled_s(unfinished, first, only_a, ["a", "b"]) is None
+    # the same inputs, the same schedule
+    assert scheduled_s(rows, first, {n: ["a", "b"] for n in first}, ["a", "b", "c"], seed=3) == scheduled_s(
+        rows, first, {n: ["a", "b"] for n in first}, ["a", "b", "c"], seed=3)
+
+
+def test_takers_are_the_robots_with_a_bin_and_the_reach():
+    from bt_disasm.config import load_cell
+    from bt_disasm.coordination.bounds import takers
+
+    who = takers(load_cell("ur10_x4"), _pack(), 0.85)
+    assert who["Top"] == ["ur10_1"]  # the one cover bin of the four-robot cell
+    assert set(who["Cell_up"]) <= {"ur10_1", "ur10_2", "ur10_3", "ur10_4"} and who["Cell_up"]
