@@ -96,9 +96,15 @@ def plot_gantt(report: dict, path: Path | str, title: str | None = None) -> Path
 
 
 def plot_scaling(summary: dict, path: Path | str, paper_makespan_s: float | None = None) -> Path:
-    """Median makespan (min-max bars) against robot count, one line per speed, the alternating tree as a mark."""
+    """Median makespan (min-max bars) against robot count, one line per speed, the alternating tree as a mark;
+    below it, where the speed-ups over one robot are known, the speed-up against robot count beside what the
+    cell would reach if its arms never met (``scheduled``), the bound the packs leave, and N."""
     plt = _plt()
-    fig, axes = plt.subplots(1, len(summary), figsize=(5.5 * len(summary), 4), squeeze=False)
+    gains = any(r.get("speedup_vs_1_robot") for rows in summary.values() for r in rows.values())
+    fig, axes = plt.subplots(2 if gains else 1, len(summary), figsize=(5.5 * len(summary), 8 if gains else 4), squeeze=False)
+    if gains:
+        for ax, rows in zip(axes[1], summary.values()):
+            _plot_gains(ax, rows)
     for ax, (speed, rows) in zip(axes[0], summary.items()):
         top = max(r["makespan_max_s"] for r in rows.values())
         ticks = {r["robots"] for r in rows.values()}
@@ -135,6 +141,40 @@ def plot_scaling(summary: dict, path: Path | str, paper_makespan_s: float | None
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def _plot_gains(ax, rows: dict) -> None:
+    """Speed-up over one robot against robot count, per tree: reached (solid), scheduled (dashed: arms that never
+    meet), the bound (dotted) and N (thin): the gaps say what the packs cost and what the arms' meeting costs."""
+    series: dict[str, list[tuple[int, dict]]] = {}
+    for k, r in rows.items():
+        if not k.startswith("alternating") and r.get("speedup_vs_1_robot"):
+            m = re.fullmatch(r"(.*), \d+ robots?", k)
+            series.setdefault(m.group(1) if m else k, []).append((r["robots"], r))
+    ns = sorted({n for conc in series.values() for n, _ in conc})
+    if not ns:
+        return
+    ax.plot(ns, ns, color="#bbb", lw=1, label="N robots, nothing lost")
+    for i, (name, conc) in enumerate(series.items()):
+        conc.sort(key=lambda x: x[0])
+        color = f"C{i}"
+        label = "concurrent (default tree)" if name == "concurrent" else name
+        ax.plot([n for n, _ in conc], [r["speedup_vs_1_robot"] for _, r in conc], marker="o", color=color, label=f"{label}: reached")
+        sched = [(n, r["speedup_scheduled"]) for n, r in conc if r.get("speedup_scheduled")]
+        if sched:
+            ax.plot(*zip(*([(1, 1.0)] + sched)), ls="--", marker=".", color=color, label=f"{label}: scheduled, arms never meeting")
+        for n, r in conc:
+            ax.annotate(f"{r['speedup_vs_1_robot']:.2f}x", (n, r["speedup_vs_1_robot"]), textcoords="offset points", xytext=(6, -12), fontsize=7, color=color)
+    bound = sorted({(r["robots"], r["speedup_bound"]) for conc in series.values() for _, r in conc if r.get("speedup_bound")})
+    if bound:
+        ax.plot(*zip(*bound), ls=":", color="#555", label="bound (cover and chains)")
+    ax.set_xticks(ns)
+    ax.set_xlim(min(ns) - 0.5, max(ns) + 0.5)
+    ax.set_ylim(0, max(ns) + 0.5)
+    ax.set_xlabel("robots")
+    ax.set_ylabel("speed-up over one robot (median over packs)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.grid(alpha=0.3)
 
 
 def plot_removal_times(rows: list[dict], planners: list[str], path: Path | str) -> Path:

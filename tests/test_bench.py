@@ -121,3 +121,16 @@ def test_summary_shows_what_the_cell_would_reach_if_its_arms_never_met():
     assert rows["concurrent, 2 robots"]["speedup_scheduled"] == pytest.approx(gain)
     assert rows["concurrent, 1 robot"]["speedup_scheduled"] is None
     assert scheduled_speedup([{**one, "objects": []}], "ur10_x2") is None
+
+
+def test_the_scaling_plot_shows_speed_ups_beside_what_the_packs_and_a_perfect_schedule_allow(tmp_path):
+    """``bench_scaling.png``: makespans on top and, once speed-ups are known, a second panel of them below (the
+    image twice as tall); without a one-robot row, the makespans alone."""
+    import matplotlib.image as mpimg
+
+    from bt_disasm.gantt import plot_scaling
+
+    runs = [_run("concurrent, 1 robot", 1, "a", 100.0), _run("concurrent, 2 robots", 2, "a", 55.0), _run("concurrent, 3 robots", 3, "a", 45.0)]
+    with_gains = mpimg.imread(plot_scaling(summarize(runs), tmp_path / "gains.png"))
+    alone = mpimg.imread(plot_scaling(summarize(runs[1:]), tmp_path / "alone.png"))
+    assert with_gains.shape[0] == pytest.approx(2 * alone.shape[0], rel=0.05) and with_gains.shape[1] == alone.shape[1]
