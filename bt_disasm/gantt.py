@@ -108,14 +108,7 @@ def plot_scaling(summary: dict, path: Path | str, paper_makespan_s: float | None
     for ax, (speed, rows) in zip(axes[0], summary.items()):
         top = max(r["makespan_max_s"] for r in rows.values())
         ticks = {r["robots"] for r in rows.values()}
-        # one line per tree on the shipped cells ("concurrent, 2 robots"); a cell of the user's is a point of its own
-        series: dict[str, list[tuple[int, dict]]] = {}
-        for k, r in rows.items():
-            if not k.startswith("alternating"):
-                m = re.fullmatch(r"(.*), \d+ robots?", k)
-                series.setdefault(m.group(1) if m else k, []).append((r["robots"], r))
-        for name, conc in series.items():
-            conc.sort(key=lambda x: x[0])
+        for name, conc in _series(rows).items():
             xs = [n for n, _ in conc]
             med = [r["makespan_median_s"] for _, r in conc]
             lo = [r["makespan_median_s"] - r["makespan_min_s"] for _, r in conc]
@@ -143,20 +136,28 @@ def plot_scaling(summary: dict, path: Path | str, paper_makespan_s: float | None
     return path
 
 
+def _series(rows: dict) -> dict[str, list[tuple[int, dict]]]:
+    """The summary's rows but the alternating tree's as lines: one per tree on the shipped cells ("concurrent, 2
+    robots"), a cell of the user's a point of its own; (robot count, row), fewest robots first."""
+    series: dict[str, list[tuple[int, dict]]] = {}
+    for k, r in rows.items():
+        if not k.startswith("alternating"):
+            m = re.fullmatch(r"(.*), \d+ robots?", k)
+            series.setdefault(m.group(1) if m else k, []).append((r["robots"], r))
+    for conc in series.values():
+        conc.sort(key=lambda x: x[0])
+    return series
+
+
 def _plot_gains(ax, rows: dict) -> None:
     """Speed-up over one robot against robot count, per tree: reached (solid), scheduled (dashed: arms that never
     meet), the bound (dotted) and N (thin): the gaps say what the packs cost and what the arms' meeting costs."""
-    series: dict[str, list[tuple[int, dict]]] = {}
-    for k, r in rows.items():
-        if not k.startswith("alternating") and r.get("speedup_vs_1_robot"):
-            m = re.fullmatch(r"(.*), \d+ robots?", k)
-            series.setdefault(m.group(1) if m else k, []).append((r["robots"], r))
+    series = _series({k: r for k, r in rows.items() if r.get("speedup_vs_1_robot")})
     ns = sorted({n for conc in series.values() for n, _ in conc})
     if not ns:
         return
     ax.plot(ns, ns, color="#bbb", lw=1, label="N robots, nothing lost")
     for i, (name, conc) in enumerate(series.items()):
-        conc.sort(key=lambda x: x[0])
         color = f"C{i}"
         label = "concurrent (default tree)" if name == "concurrent" else name
         ax.plot([n for n, _ in conc], [r["speedup_vs_1_robot"] for _, r in conc], marker="o", color=color, label=f"{label}: reached")
