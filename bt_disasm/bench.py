@@ -276,14 +276,16 @@ def summarize(results: list[dict]) -> dict:
         alt_rows = rows.get(ALTERNATING, {}).get("_runs")
         # the speed-up is over the first one-robot configuration (ur10_x1 by default)
         one_rows = next((row["_runs"] for k, row in rows.items() if row["robots"] == 1 and k != ALTERNATING), None)
-        for row in rows.values():
+        for label, row in rows.items():
             rs = row.pop("_runs")
             # on the same pack and seed, then the median: packs differ far more than configurations do
             row["ratio_vs_alternating"] = _per_pack_ratio(rs, alt_rows) if alt_rows else None
             row["speedup_vs_1_robot"] = _per_pack_ratio(rs, one_rows, invert=True) if one_rows else None
-            row["speedup_bound"] = speedup_bound(one_rows, row["robots"]) if one_rows else None
+            # what N robots at once could reach: nothing to measure the paper's protocol by, whose robots take turns
+            concurrent = one_rows and label != ALTERNATING
+            row["speedup_bound"] = speedup_bound(one_rows, row["robots"]) if concurrent else None
             cell = rs[0].get("cell")
-            row["speedup_scheduled"] = scheduled_speedup(one_rows, cell) if one_rows and cell and row["robots"] > 1 else None
+            row["speedup_scheduled"] = scheduled_speedup(one_rows, cell) if concurrent and cell and row["robots"] > 1 else None
         out[str(speed)] = rows
     return out
 

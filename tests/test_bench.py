@@ -117,9 +117,12 @@ def test_summary_shows_what_the_cell_would_reach_if_its_arms_never_met():
     two = {**_run("concurrent, 2 robots", 2, "generated:100", t / 1.5, removed=len(objects)), "total": len(objects), "cell": "ur10_x2"}
     gain = scheduled_speedup([one], "ur10_x2")
     assert 1.0 < gain <= 2.0
-    rows = summarize([one, two])["1.0"]
+    alt = {**two, "label": "alternating (paper)", "makespan_s": t}
+    rows = summarize([alt, one, two])["1.0"]
     assert rows["concurrent, 2 robots"]["speedup_scheduled"] == pytest.approx(gain)
     assert rows["concurrent, 1 robot"]["speedup_scheduled"] is None
+    # the paper's protocol takes turns: no bound or schedule of robots at once to hold it to
+    assert rows["alternating (paper)"]["speedup_scheduled"] is None and rows["alternating (paper)"]["speedup_bound"] is None
     assert scheduled_speedup([{**one, "objects": []}], "ur10_x2") is None
 
 
