@@ -234,13 +234,26 @@ def scheduled_speedup(one_robot: list[dict], cell: str) -> float | None:
     return statistics.median(gains) if gains else None
 
 
-@functools.lru_cache(maxsize=256)
-def _pack(name: str):
-    """A pack by name, loaded once per process (a generated one takes ~0.3 s to draw); None if it does not load."""
-    from .config import load_pack
+def _pack_checked(name: str):
+    """A pack by name, checked (``InputError`` if it is not valid). A generated one is drawn once per process (it
+    takes ~0.3 s, and the input check before the runs and the summary after them both need it; a seed always
+    draws the same pack); a file is read each time (it may have been edited)."""
+    from .validation import load_pack_checked
 
+    return _generated(name) if name.startswith("generated:") else load_pack_checked(name)
+
+
+@functools.lru_cache(maxsize=256)
+def _generated(name: str):
+    from .validation import load_pack_checked
+
+    return load_pack_checked(name)
+
+
+def _pack(name: str):
+    """``_pack_checked``, or None if the pack does not load."""
     try:
-        return load_pack(name)
+        return _pack_checked(name)
     except (OSError, ValueError):
         return None
 
@@ -460,7 +473,7 @@ def input_problems(configs, packs: list[str], *, out: Path, planner: str | None,
     from types import SimpleNamespace
 
     from .resources import resolve_named
-    from .validation import InputError, check_together, load_cell_checked, load_pack_checked, tree_errors, tree_pack_errors
+    from .validation import InputError, check_together, load_cell_checked, tree_errors, tree_pack_errors
     from .validation.options import output_problem, weights_option_problem
 
     msgs: list[str] = []
@@ -493,7 +506,7 @@ def input_problems(configs, packs: list[str], *, out: Path, planner: str | None,
         msgs += [str(d) for d in tree_errors(opts, cells[c]) if str(d) not in msgs]  # one tree on two cells: once
     for name in packs:
         try:
-            pack = load_pack_checked(name)
+            pack = _pack_checked(name)
         except InputError as e:
             msgs += [str(d) for d in e.errors]
             continue
